@@ -16,3 +16,5 @@ target_link_libraries(dmls_engine PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen
 add_subdirectory(walls)
 add_subdirectory(insertion)
 add_subdirectory(io)
+add_subdirectory(laser)
+add_subdirectory(thermal)

@@ -5,7 +5,18 @@
 // mechanics modulus may be softer than the true one (a common DEM practice that allows a larger
 // time step); the true modulus is kept for the thermal contact area.
 
+#include <limits>
+#include <vector>
+
 namespace dmls::engine {
+
+/// A property tabulated against temperature: linear between points, constant beyond the ends.
+struct TemperatureTable {
+  std::vector<double> temperature;  ///< K, ascending
+  std::vector<double> value;
+  bool empty() const { return temperature.empty(); }
+  double operator()(double t) const;
+};
 
 struct Material {
   double density = 7800.0;                  ///< kg/m^3
@@ -17,6 +28,20 @@ struct Material {
   double rolling_friction = 0.0;
   double conductivity = 22.6;    ///< W/(m K)
   double heat_capacity = 460.0;  ///< J/(kg K)
+  /// Melting range and latent heat: released through an apparent heat capacity between solidus
+  /// and liquidus. latent_heat 0 switches melting off (the reference model).
+  double solidus = 1677.0;                                         ///< K
+  double liquidus = 1713.0;                                        ///< K
+  double latent_heat = 0.0;                                        ///< J/kg
+  double boiling_point = std::numeric_limits<double>::infinity();  ///< K; above it: flagged
+  double emissivity = 0.0;  ///< of the exposed surface; used when radiation is switched on
+  /// Optional temperature dependence; empty tables mean the constants above.
+  TemperatureTable conductivity_table;
+  TemperatureTable heat_capacity_table;
+
+  double conductivity_at(double t) const {
+    return conductivity_table.empty() ? conductivity : conductivity_table(t);
+  }
 
   /// Shear modulus G = E / (2 (1 + nu)) of the mechanics modulus.
   double mechanics_shear_modulus() const {

@@ -37,6 +37,9 @@ void for_each_array(Particles& p, Visitor&& visit) {
   visit(p.material);
   visit(p.temperature);
   visit(p.heat_flow);
+  visit(p.peak_temperature);
+  visit(p.time_sintering);
+  visit(p.thermal_state);
   visit(p.id);
 }
 
@@ -59,6 +62,9 @@ void Particles::add(const ParticleState& state) {
   material.push_back(state.material);
   temperature.push_back(state.temperature);
   heat_flow.push_back(0.0);
+  peak_temperature.push_back(state.temperature);
+  time_sintering.push_back(0.0);
+  thermal_state.push_back(0);
   id.push_back(next_id_++);
 }
 

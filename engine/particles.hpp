@@ -15,14 +15,21 @@ namespace dmls::engine {
 
 /// One particle's initial state, for adding particles.
 struct ParticleState {
-  Vec3 position;
-  Vec3 velocity;
-  Vec3 angular_velocity;
+  Vec3 position = {};
+  Vec3 velocity = {};
+  Vec3 angular_velocity = {};
   double radius = 0.0;
   double density = 0.0;
   std::int32_t material = 0;
   double temperature = 0.0;
 };
+
+/// Bits of Particles::thermal_state, set once and never cleared.
+namespace thermal_state {
+constexpr std::uint8_t kSintered = 1;  ///< reached the solidus
+constexpr std::uint8_t kMolten = 2;    ///< reached the liquidus
+constexpr std::uint8_t kBoiled = 4;    ///< exceeded the boiling point: the model is invalid there
+}  // namespace thermal_state
 
 struct Particles {
   std::vector<Vec3> position;
@@ -36,6 +43,11 @@ struct Particles {
   std::vector<std::int32_t> material;
   std::vector<double> temperature;
   std::vector<double> heat_flow;  ///< net heat flow into the particle, W
+  /// Thermal history, kept through later stages: the highest temperature reached, the time spent
+  /// at or above the sintering temperature, and ThermalState flags.
+  std::vector<double> peak_temperature;
+  std::vector<double> time_sintering;
+  std::vector<std::uint8_t> thermal_state;
   std::vector<std::int64_t> id;
 
   std::size_t size() const { return position.size(); }

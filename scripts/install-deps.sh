@@ -13,6 +13,7 @@ packages=(
   libudunits2-dev libudunits2-data       # units of input quantities
   libcli11-dev                           # command line
   libfmt-dev libspdlog-dev               # text and logs
+  nlohmann-json3-dev                     # summary.json, surrogate.json
   libgtest-dev libgmock-dev              # tests
   libbenchmark-dev                       # benchmarks
   gnuplot-nox                            # plots

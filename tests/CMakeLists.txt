@@ -14,6 +14,8 @@ add_executable(dmls_tests
 )
 add_subdirectory(walls)
 add_subdirectory(insertion)
+add_subdirectory(laser)
+add_subdirectory(thermal)
 target_link_libraries(dmls_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
 target_compile_definitions(dmls_tests PRIVATE
   DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -84,6 +84,12 @@ struct Element<std::int32_t> {
   static hid_t stored() { return H5T_STD_I32LE; }
   static constexpr hsize_t width = 1;
 };
+template <>
+struct Element<std::uint8_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT8; }
+  static hid_t stored() { return H5T_STD_U8LE; }
+  static constexpr hsize_t width = 1;
+};
 
 template <typename T>
 struct Field {
@@ -101,6 +107,9 @@ const auto kFields = std::make_tuple(
     Field<double>{"inertia", "kg m^2", &Particles::inertia},
     Field<double>{"temperature", "K", &Particles::temperature},
     Field<double>{"heat_flow", "W", &Particles::heat_flow},
+    Field<double>{"peak_temperature", "K", &Particles::peak_temperature},
+    Field<double>{"time_sintering", "s", &Particles::time_sintering},
+    Field<std::uint8_t>{"thermal_state", "1", &Particles::thermal_state},
     Field<std::int64_t>{"id", "1", &Particles::id},
     Field<std::int32_t>{"material", "1", &Particles::material});
 

@@ -6,7 +6,9 @@
 // writing order, zero-padded so they sort), with attributes time [s] (double), step (int64) and
 // stage (string), and one dataset per particle field, each with a "unit" string attribute:
 //   position (N x 3, m), velocity (N x 3, m/s), angular_velocity (N x 3, rad/s), radius (m),
-//   mass (kg), inertia (kg m^2), temperature (K), heat_flow (W), id (int64, 1), material (int32, 1)
+//   mass (kg), inertia (kg m^2), temperature (K), heat_flow (W), peak_temperature (K),
+//   time_sintering (s), thermal_state (uint8 flags: 1 sintered, 2 molten, 4 boiled),
+//   id (int64, 1), material (int32, 1)
 // Forces and torques are not stored: they are recomputed from the state on the first step.
 
 #include <cstdint>

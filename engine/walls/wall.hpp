@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <variant>
 
@@ -34,6 +35,9 @@ struct Wall {
   /// The wall takes part in contacts for t < removal_time, and is gone from then on.
   double removal_time = std::numeric_limits<double>::infinity();
   std::int32_t material = 0;  ///< index into the simulation's materials
+  /// A wall held at a fixed temperature (K) conducts heat to the particles touching it (the build
+  /// plate, the hot and cold walls of a conduction test); without one the wall is adiabatic.
+  std::optional<double> temperature = std::nullopt;
 
   /// How far the wall has moved from its geometry's position at time t.
   Vec3 translation(double t) const { return velocity * t; }

@@ -38,6 +38,8 @@ Particles busy_bed(std::size_t n) {
     p.mass.back() *= 1.0 + rng.uniform(0, 1e-3);
     p.inertia.back() = rng.uniform(1e-20, 1e-18);
     p.heat_flow.back() = rng.uniform(-1e-3, 1e-3);
+    p.peak_temperature.back() = p.temperature.back() + rng.uniform(0.0, 100.0);
+    p.thermal_state.back() = static_cast<std::uint8_t>(i % 8);
     p.id.back() = static_cast<std::int64_t>(10 * i + 3);
   }
   return p;
@@ -71,6 +73,8 @@ TEST(SnapshotHdf5, RoundTripRestoresEveryFieldExactly) {
   expect_same_array(p.inertia, second.inertia, "inertia");
   expect_same_array(p.temperature, second.temperature, "temperature");
   expect_same_array(p.heat_flow, second.heat_flow, "heat_flow");
+  expect_same_array(p.peak_temperature, second.peak_temperature, "peak_temperature");
+  expect_same_array(p.thermal_state, second.thermal_state, "thermal_state");
   expect_same_array(p.id, second.id, "id");
   expect_same_array(p.material, second.material, "material");
   expect_same_array(p.force, std::vector<Vec3>(250), "force");
@@ -113,7 +117,8 @@ TEST(SnapshotHdf5, DatasetsCarryTheirUnitsAndShapes) {
   const std::map<std::string, std::string> expected = {
       {"position", "m"}, {"velocity", "m/s"},   {"angular_velocity", "rad/s"}, {"radius", "m"},
       {"mass", "kg"},    {"inertia", "kg m^2"}, {"temperature", "K"},          {"heat_flow", "W"},
-      {"id", "1"},       {"material", "1"}};
+      {"id", "1"},       {"material", "1"},     {"peak_temperature", "K"},
+      {"time_sintering", "s"}, {"thermal_state", "1"}};
   const hid_t file = H5Fopen((folder / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   for (const auto& [name, unit] : expected) EXPECT_EQ(unit_of(file, name), unit) << name;

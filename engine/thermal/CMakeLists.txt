@@ -1,0 +1,6 @@
+# thermal: conduction over contacts, enthalpy integration, the heat ledger.
+target_sources(dmls_engine PRIVATE
+  enthalpy_curve.cpp
+  thermal_contacts.cpp
+  thermal_solver.cpp
+)
