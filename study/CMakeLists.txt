@@ -11,6 +11,10 @@ add_library(dmls_study STATIC
   config/schema.cpp
   config/units.cpp
   config/value.cpp
+  simulation/bed_statistics.cpp
+  simulation/process_config.cpp
+  simulation/simulation_output.cpp
+  store/hdf5_writer.cpp
   validation/impact_cases.cpp
   validation/beverloo_case.cpp
   validation/conservation_case.cpp
@@ -24,7 +28,7 @@ add_library(dmls_study STATIC
 )
 target_include_directories(dmls_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dmls_study
-  PUBLIC dmls_engine dmls_optimizer dmls_reports fmt::fmt
+  PUBLIC dmls_engine dmls_optimizer dmls_reports fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE dmls_warnings tomlplusplus::tomlplusplus PkgConfig::UDUNITS GSL::gsl
           hdf5::hdf5 spdlog::spdlog)
 

@@ -16,6 +16,7 @@ add_subdirectory(walls)
 add_subdirectory(insertion)
 add_subdirectory(laser)
 add_subdirectory(thermal)
+add_subdirectory(process)
 target_link_libraries(dmls_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
 target_compile_definitions(dmls_tests PRIVATE
   DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -88,6 +88,49 @@ class Rules {
                        margin, length, width));
     }
     require_below("bed.layer_thickness", "bed.height");
+    const double layers = static_cast<double>(config_.integer("bed.layers"));
+    if (layers * config_.real("bed.layer_thickness") > config_.real("bed.height") * (1 + 1e-12)) {
+      fail("bed.layers", "bed.height",
+           fmt::format("{} layers of {:.6g} m do not fit below the side walls ({:.6g} m high)",
+                       layers, config_.real("bed.layer_thickness"), config_.real("bed.height")));
+    }
+  }
+
+  void same_length(const std::string& first, const std::string& second) {
+    if (config_.has_value(first) != config_.has_value(second)) {
+      fail(config_.has_value(first) ? first : second, "",
+           fmt::format("{} and {} go together", first, second));
+      return;
+    }
+    if (!config_.has_value(first)) return;
+    const auto& a = config_.real_list(first);
+    const auto& b = config_.real_list(second);
+    if (a.size() != b.size() || a.empty()) {
+      fail(second, first, fmt::format("has {} entries but {} has {}", b.size(), first, a.size()));
+    }
+    for (std::size_t k = 1; k < a.size(); ++k) {
+      if (!(a[k] > a[k - 1])) {
+        fail(first, "", "temperatures must increase strictly");
+        return;
+      }
+    }
+  }
+
+  /// A laser or hold stage needs powder: a deposit before it, or particles from powder.file.
+  void stages() {
+    if (config_.has_value("powder.file")) return;
+    for (std::size_t i = 1; i <= config_.entries("stage"); ++i) {
+      const std::string type = entry_key("stage", i, "type");
+      if (!config_.has_value(type)) return;
+      if (config_.text(type) == "deposit") return;
+      if (config_.text(type) == "laser" || config_.text(type) == "hold") {
+        fail(type, "",
+             fmt::format("stage {} ({}) has no powder to work on: no deposit stage comes before "
+                         "it and powder.file is not set",
+                         i, config_.text(type)));
+        return;
+      }
+    }
   }
 
   void design() {
@@ -115,6 +158,9 @@ class Rules {
     require_below("material.liquidus", "material.boiling_point");
     powder();
     bed_and_laser();
+    same_length("material.conductivity_table_temperatures", "material.conductivity_table_values");
+    same_length("material.heat_capacity_table_temperatures", "material.heat_capacity_table_values");
+    stages();
     if (config_.is_campaign()) design();
     return std::move(problems_);
   }

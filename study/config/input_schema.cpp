@@ -19,6 +19,7 @@ std::vector<Section> sections() {
       {"powder", "Particle size distribution of the powder.", false, "", false},
       {"bed", "Build plate, bed walls and the powder layer.", false, "", false},
       {"laser", "Beam, heat source model and scan path.", false, "", false},
+      {"thermal", "Heat conduction and the melting model.", false, "", false},
       {"time", "Time steps of the mechanical and thermal integration.", false, "", false},
       {"output", "What is written and how often.", false, "", false},
       {"stage",
@@ -56,9 +57,10 @@ std::vector<KeySpec> material_keys() {
       key("material.mechanics_youngs_modulus")
           .quantity("Pa")
           .positive()
-          .optional()
-          .doc("softened modulus for the contact mechanics (larger time step); unset: the true "
-               "modulus"),
+          .fallback(5e6)
+          .doc("softened modulus of the contact mechanics, for a time step ~200 times longer "
+               "than the true modulus allows; conduction still uses the true modulus (area "
+               "correction)"),
       key("material.poisson_ratio")
           .quantity("1")
           .range(-1.0, 0.5, true, true)
@@ -109,6 +111,22 @@ std::vector<KeySpec> material_keys() {
           .positive()
           .from_preset()
           .doc("boiling point; particles above it are flagged"),
+      key("material.conductivity_table_temperatures")
+          .quantity_list("K")
+          .optional()
+          .doc("temperatures of a conductivity table (ascending); unset: constant conductivity"),
+      key("material.conductivity_table_values")
+          .quantity_list("W/(m.K)")
+          .optional()
+          .doc("conductivity at each table temperature; linear between, constant beyond"),
+      key("material.heat_capacity_table_temperatures")
+          .quantity_list("K")
+          .optional()
+          .doc("temperatures of a heat-capacity table (ascending); unset: constant heat capacity"),
+      key("material.heat_capacity_table_values")
+          .quantity_list("J/(kg.K)")
+          .optional()
+          .doc("heat capacity at each table temperature; linear between, constant beyond"),
       key("material.emissivity")
           .quantity("1")
           .fraction()
@@ -230,6 +248,17 @@ std::vector<KeySpec> laser_keys() {
           .positive()
           .optional()
           .doc("cap of the Rosenthal temperature; unset: material.liquidus"),
+      key("laser.rosenthal_depth")
+          .quantity("m")
+          .positive()
+          .optional()
+          .doc("depth below the bed surface down to which the Rosenthal field is imposed; unset: "
+               "the layer thickness"),
+      key("laser.rosenthal_update")
+          .choice({"maximum", "follow"})
+          .fallback(std::string("maximum"))
+          .doc("maximum: a particle keeps the highest imposed temperature; follow: it takes the "
+               "field's value while under the spot"),
       key("laser.pattern")
           .choice({"serpentine", "unidirectional"})
           .fallback(std::string("serpentine"))
@@ -258,6 +287,40 @@ std::vector<KeySpec> laser_keys() {
           .non_negative()
           .fallback(0.15e-3)
           .doc("distance between the scan rectangle and the bed walls"),
+  };
+}
+
+std::vector<KeySpec> thermal_keys() {
+  return {
+      key("thermal.conduction")
+          .choice({"contact-area", "contact-radius"})
+          .fallback(std::string("contact-area"))
+          .doc("contact conductance: 2k sqrt(A) of the overlap lens (LIGGGHTS, the reference "
+               "model) or 2k a of the Hertz contact radius (Batchelor-O'Brien)"),
+      key("thermal.area_correction")
+          .flag()
+          .fallback(true)
+          .doc("scale the softened overlap to the true modulus' (Y*_soft/Y*_true)^(2/3) for the "
+               "contact area"),
+      key("thermal.latent_heat")
+          .flag()
+          .fallback(true)
+          .doc("release material.latent_heat between solidus and liquidus; false: the reference "
+               "model (no melting)"),
+      key("thermal.radiation")
+          .flag()
+          .fallback(false)
+          .doc("radiation loss from the exposed top surface (material.emissivity)"),
+      key("thermal.ambient_temperature")
+          .quantity("K")
+          .positive()
+          .fallback(294.16)
+          .doc("temperature of the surroundings the surface radiates to"),
+      key("thermal.sintering_temperature")
+          .quantity("K")
+          .positive()
+          .optional()
+          .doc("temperature counted as sintering in the responses; unset: material.solidus"),
   };
 }
 
@@ -421,7 +484,7 @@ std::vector<KeySpec> campaign_keys() {
 
 std::vector<KeySpec> all_keys() {
   std::vector<KeySpec> keys;
-  for (auto part : {material_keys(), powder_keys(), bed_keys(), laser_keys(),
+  for (auto part : {material_keys(), powder_keys(), bed_keys(), laser_keys(), thermal_keys(),
                     time_and_output_keys(), stage_keys(), campaign_keys()}) {
     keys.insert(keys.end(), part.begin(), part.end());
   }

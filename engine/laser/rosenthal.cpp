@@ -1,0 +1,39 @@
+#include "rosenthal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include "engine/parallel.hpp"
+
+namespace dmls::engine {
+
+double RosenthalSource::temperature(double xi, double distance) const {
+  const double r = std::max(distance, min_distance);
+  const double rise = absorbed_power / (2.0 * std::numbers::pi * conductivity * r) *
+                      std::exp(-speed * (xi + r) / (2.0 * diffusivity));
+  return std::min(ambient + rise, max_temperature);
+}
+
+void rosenthal_targets(const Particles& particles, const RosenthalSource& source,
+                       const BeamPose& beam, double surface_z, std::vector<double>& target) {
+  target.assign(particles.size(), std::numeric_limits<double>::quiet_NaN());
+  if (!beam.on) return;
+  const double spot2 = source.spot_radius * source.spot_radius;
+  const auto count = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (std::int64_t i = 0; i < count; ++i) {
+    const Vec3& c = particles.position[i];
+    const double dx = c.x - beam.x;
+    const double dy = c.y - beam.y;
+    const double depth = std::max(surface_z - c.z, 0.0);
+    const double horizontal2 = dx * dx + dy * dy;
+    if (horizontal2 > spot2 || depth > source.depth) continue;
+    const double xi = dx * beam.direction_x + dy * beam.direction_y;
+    target[i] = source.temperature(xi, std::sqrt(horizontal2 + depth * depth));
+  }
+}
+
+}  // namespace dmls::engine

@@ -1,0 +1,148 @@
+// The mechanical stages of a ProcessRun: deposit (pour and settle) and recoat (blade sweep).
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "engine/insertion/insertion.hpp"
+#include "engine/process/bed_walls.hpp"
+#include "engine/process/process_run.hpp"
+
+namespace dmls::engine {
+
+namespace {
+
+/// Random sequential addition reaches this solid fraction quickly; the pour region is sized
+/// for it, so the powder falls about twice the layer's height.
+constexpr double kPourSolidFraction = 0.25;
+/// A random loose packing: what the poured powder settles to, for sizing the pour.
+constexpr double kSettledSolidFraction = 0.6;
+/// Initial downward speed of the poured powder: shortens the fall without hard impacts.
+constexpr double kPourSpeed = 0.05;
+/// Steps between checks of the settling criterion.
+constexpr std::int64_t kCheckEvery = 200;
+
+double rms_speed(const Particles& p) {
+  if (p.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Vec3& v : p.velocity) sum += norm2(v);
+  return std::sqrt(sum / static_cast<double>(p.size()));
+}
+
+double highest_top(const Particles& p) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
+  return top;
+}
+
+}  // namespace
+
+DemSettings ProcessRun::mechanics_settings() const {
+  DemSettings s;
+  s.time_step = spec_.mechanics_step;
+  s.gravity = {0.0, 0.0, -spec_.gravity};
+  s.domain = bed_domain(spec_.bed, max_diameter());
+  return s;
+}
+
+void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
+  const BedSpec& bed = spec_.bed;
+  const double base = highest_top(particles_);
+  const double volume = s.excess * kSettledSolidFraction * bed.length * bed.width *
+                        std::max(layer_top() - base, bed.layer_thickness);
+  // Centres keep a diameter's distance from the region's faces: size it on what they can reach.
+  const double d = std::min(max_diameter(), 0.25 * std::min(bed.length, bed.width));
+  const double height = volume / (kPourSolidFraction * (bed.length - d) * (bed.width - d)) + d;
+  InsertionRequest request{
+      {{0.0, 0.0, base}, {bed.length, bed.width, base + height}},
+      TargetSolidVolume{volume},
+      {spec_.powder.sizes,
+       spec_.materials[static_cast<std::size_t>(spec_.powder.material)].density,
+       spec_.powder.material,
+       {0.0, 0.0, -kPourSpeed},
+       spec_.powder.initial_temperature},
+      spec_.seed + static_cast<std::uint64_t>(position_.layer),
+      20000};
+  const InsertionSummary poured = insert_particles(particles_, request);
+  DemSystem system(std::move(particles_), spec_.materials,
+                   bed_walls(bed, layer_top(), FarWall::gate), mechanics_settings());
+  const double fall = std::sqrt(2.0 * height / std::max(spec_.gravity, 1e-12));
+  begin_sampling(report.type, s.max_duration);
+  settle(system, s.settle_speed, fall, s.max_duration, report);
+  report.note = fmt::format("poured {} particles; {}", poured.count, report.note);
+  finish_mechanics(system, report);
+}
+
+void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
+  const BedSpec& bed = spec_.bed;
+  const double d = max_diameter();
+  std::vector<Wall> walls = bed_walls(bed, layer_top(), FarWall::overflow_edge);
+  const double sweep = (bed.length + 3.0 * d) / s.blade_speed;
+  Wall blade{.geometry = BoxWall({-2.0 * d, -bed.width, layer_top()},
+                                 {0.0, 2.0 * bed.width, layer_top() + 1.0}, Containment::obstacle),
+             .velocity = {s.blade_speed, 0.0, 0.0},
+             .removal_time = sweep};
+  blade.material = bed.wall_material;
+  walls.push_back(std::move(blade));
+  DemSystem system(std::move(particles_), spec_.materials, std::move(walls), mechanics_settings());
+  begin_sampling(report.type, sweep + s.max_settle);
+  advance_mechanics(system, sweep, report);
+  settle(system, s.settle_speed, 0.0, s.max_settle, report);
+  finish_mechanics(system, report);
+}
+
+void ProcessRun::advance_mechanics(DemSystem& system, double duration, StageReport& report) {
+  const double start = system.time();
+  const double dt = system.settings().time_step;
+  while (system.time() - start < duration) {
+    const auto steps = std::min<std::int64_t>(
+        kCheckEvery,
+        std::max<std::int64_t>(
+            1, static_cast<std::int64_t>(std::ceil((duration - (system.time() - start)) / dt))));
+    system.run(steps);
+    time_ += steps * dt;
+    report.steps += steps;
+    particles_ = system.particles();
+    observe(report.type);
+  }
+}
+
+void ProcessRun::settle(DemSystem& system, double settle_speed, double min_time, double max_time,
+                        StageReport& report) {
+  const double start = system.time();
+  const double dt = system.settings().time_step;
+  for (;;) {
+    const double elapsed = system.time() - start;
+    const double speed = rms_speed(system.particles());
+    if (elapsed >= min_time && speed < settle_speed) {
+      report.note = fmt::format("settled: RMS speed {:.3g} m/s < {:.3g} m/s after {:.4g} s", speed,
+                                settle_speed, elapsed);
+      return;
+    }
+    if (elapsed >= max_time) {
+      report.note = fmt::format("stopped at the time limit {:.4g} s with RMS speed {:.3g} m/s",
+                                max_time, speed);
+      observer_->note(
+          fmt::format("layer {} {}: the powder did not settle below {:.3g} m/s within "
+                      "{:.4g} s (RMS speed {:.3g} m/s)",
+                      position_.layer, report.type, settle_speed, max_time, speed));
+      return;
+    }
+    system.run(kCheckEvery);
+    time_ += kCheckEvery * dt;
+    report.steps += kCheckEvery;
+    particles_ = system.particles();
+    observe(report.type);
+  }
+}
+
+void ProcessRun::finish_mechanics(DemSystem& system, StageReport& report) {
+  report.time_step = system.settings().time_step;
+  report.removed = system.departures().size();
+  report.contacts = system.contacts();
+  particles_ = system.particles();
+  for (Vec3& v : particles_.velocity) v = {};
+  for (Vec3& w : particles_.angular_velocity) w = {};
+}
+
+}  // namespace dmls::engine

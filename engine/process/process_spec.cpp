@@ -1,0 +1,86 @@
+#include "process_spec.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dmls::engine {
+
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+bool positive(double v) {
+  return v > 0.0 && std::isfinite(v);
+}
+
+void check_laser(const ProcessSpec& spec, const LaserSpec& s) {
+  const ScanRectangle& a = s.scan.area;
+  require(positive(s.power), "laser power must be positive");
+  require(s.absorptivity >= 0.0 && s.absorptivity <= 1.0,
+          fmt::format("absorptivity must lie in [0, 1], got {:g}", s.absorptivity));
+  require(positive(s.spot_diameter), "spot diameter must be positive");
+  require(s.spot_diameter <= std::min(spec.bed.length, spec.bed.width),
+          fmt::format("the spot ({:g} m) is larger than the bed ({:g} x {:g} m)", s.spot_diameter,
+                      spec.bed.length, spec.bed.width));
+  require(positive(s.scan.hatch), "hatch spacing must be positive");
+  require(positive(s.scan.speed), "scan speed must be positive");
+  require(a.x_min >= 0.0 && a.y_min >= 0.0 && a.x_max <= spec.bed.length &&
+              a.y_max <= spec.bed.width && a.x_max > a.x_min && a.y_max > a.y_min,
+          fmt::format("the scan area [{:g}, {:g}] x [{:g}, {:g}] m is empty or not inside the bed "
+                      "[0, {:g}] x [0, {:g}] m",
+                      a.x_min, a.x_max, a.y_min, a.y_max, spec.bed.length, spec.bed.width));
+  require(positive(s.beam_travel), "beam travel fraction must be positive");
+}
+
+void check_stage(const ProcessSpec& spec, const StageSpec& stage) {
+  std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<S, DepositSpec>) {
+          require(positive(s.settle_speed) && positive(s.max_duration) && positive(s.excess),
+                  "deposit needs a positive settle speed, maximum duration and excess");
+        } else if constexpr (std::is_same_v<S, RecoatSpec>) {
+          require(positive(s.blade_speed) && positive(s.settle_speed) && positive(s.max_settle),
+                  "recoat needs a positive blade speed, settle speed and settling time");
+        } else if constexpr (std::is_same_v<S, LaserSpec>) {
+          check_laser(spec, s);
+        } else {
+          require(positive(s.duration), "hold duration must be positive");
+        }
+      },
+      stage);
+}
+
+}  // namespace
+
+void check_process_spec(const ProcessSpec& spec) {
+  require(!spec.materials.empty(), "a process needs at least one material");
+  const auto material_ok = [&](std::int32_t m) {
+    return m >= 0 && static_cast<std::size_t>(m) < spec.materials.size();
+  };
+  require(material_ok(spec.powder.material) && material_ok(spec.bed.wall_material),
+          "powder or wall material does not exist");
+  require(positive(spec.bed.length) && positive(spec.bed.width) &&
+              positive(spec.bed.layer_thickness) && positive(spec.bed.wall_height),
+          "bed length, width, wall height and layer thickness must be positive");
+  require(spec.layers >= 1, "a process needs at least one layer");
+  require(spec.layers * spec.bed.layer_thickness <= spec.bed.wall_height * (1 + 1e-12),
+          fmt::format("{} layers of {:g} m do not fit below the side walls' height {:g} m",
+                      spec.layers, spec.bed.layer_thickness, spec.bed.wall_height));
+  require(!spec.stages.empty(), "a process needs at least one stage");
+  require(positive(spec.mechanics_step), "mechanics time step must be positive");
+  require(!spec.thermal_step || positive(*spec.thermal_step), "thermal step must be positive");
+  require(spec.thermal_safety > 0.0 && spec.thermal_safety <= 1.0,
+          "thermal safety factor must lie in (0, 1]");
+  require(std::isnan(spec.sample_interval) || positive(spec.sample_interval),
+          "sample interval must be positive");
+  require(std::isnan(spec.snapshot_interval) || positive(spec.snapshot_interval),
+          "snapshot interval must be positive");
+  for (const StageSpec& stage : spec.stages) check_stage(spec, stage);
+}
+
+}  // namespace dmls::engine

@@ -1,0 +1,108 @@
+#pragma once
+// What a DMLS process simulation is asked to do, in engine terms (SI units throughout).
+//
+// A ProcessSpec is a value: the materials, the bed, the powder and the stages of one layer's
+// cycle, repeated `layers` times, each layer on top of the last. The study layer builds it from
+// an input file; tests and validation cases build it directly.
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include "engine/insertion/size_distribution.hpp"
+#include "engine/laser/scan_path.hpp"
+#include "engine/material.hpp"
+#include "engine/thermal/conductance.hpp"
+#include "engine/thermal/thermal_solver.hpp"
+
+namespace dmls::engine {
+
+/// The build plate (z = 0, held at plate_temperature), the side walls at x = 0, x = length,
+/// y = 0, y = width, and the powder layer the recoater leaves.
+struct BedSpec {
+  double length = 1.8e-3;
+  double width = 0.9e-3;
+  double wall_height = 0.6e-3;
+  double layer_thickness = 0.2e-3;
+  double plate_temperature = 294.16;
+  std::int32_t wall_material = 0;
+};
+
+struct PowderSpec {
+  SizeDistribution sizes = SizeDistribution::mono(30e-6);
+  std::int32_t material = 0;
+  double initial_temperature = 294.16;
+};
+
+/// Pour the layer's powder (with an excess for the recoater to remove) and let it settle until
+/// the RMS particle speed falls below settle_speed, or max_duration has passed.
+struct DepositSpec {
+  double settle_speed = 1e-3;
+  double max_duration = 0.05;
+  /// Poured solid volume over the layer's volume times a random packing fraction of 0.6: what
+  /// the blade has to spare. 1.3 leaves a full layer after the sweep.
+  double excess = 1.3;
+};
+
+/// A blade whose lower edge is at the layer height sweeps the bed along +x and pushes what lies
+/// above it over the far wall; then the bed settles (same criterion as deposit).
+struct RecoatSpec {
+  double blade_speed = 0.1;
+  double settle_speed = 1e-3;
+  double max_settle = 0.02;
+};
+
+enum class SourceKind { rosenthal, gaussian, tophat };
+
+struct LaserSpec {
+  SourceKind source = SourceKind::rosenthal;
+  double power = 300.0;
+  double absorptivity = 1.0;
+  double spot_diameter = 300e-6;
+  ScanSettings scan;  ///< area, hatch, speed, pattern, corner, hatch angle of the first layer
+  double layer_rotation = 0.0;  ///< added to the hatch angle per layer, rad
+  /// Rosenthal: temperature cap (NaN: the powder's liquidus), depth below the bed surface of the
+  /// imposed region (NaN: the layer thickness), and whether a particle keeps the highest imposed
+  /// temperature (true) or follows the field as the beam passes.
+  double max_temperature = std::numeric_limits<double>::quiet_NaN();
+  double depth = std::numeric_limits<double>::quiet_NaN();
+  bool keep_maximum = true;
+  /// The longest step a thermal step may take as a fraction of the spot radius over the speed.
+  double beam_travel = 0.1;
+};
+
+/// Conduction only, for `duration`.
+struct HoldSpec {
+  double duration = 1e-3;
+};
+
+using StageSpec = std::variant<DepositSpec, RecoatSpec, LaserSpec, HoldSpec>;
+
+struct ProcessSpec {
+  std::vector<Material> materials{Material{}};
+  BedSpec bed;
+  PowderSpec powder;
+  std::vector<StageSpec> stages;  ///< one layer's cycle
+  int layers = 1;
+  double gravity = 9.81;
+  double mechanics_step = 5e-7;  ///< s
+  /// Thermal-only stages: this step (sub-stepped if unstable) or, unset, the stable step times
+  /// thermal_safety.
+  std::optional<double> thermal_step;
+  double thermal_safety = 0.5;
+  ConductanceSettings conductance;
+  ThermalSettings thermal;
+  std::uint64_t seed = 1;
+  /// Time between samples of the time series (NaN: 200 per stage) and between snapshots (NaN:
+  /// at stage ends only).
+  double sample_interval = std::numeric_limits<double>::quiet_NaN();
+  double snapshot_interval = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Throws std::invalid_argument naming the first inconsistent value (a spot larger than the
+/// bed, a hatch of zero, a scan area outside the bed, a negative time, ...).
+void check_process_spec(const ProcessSpec& spec);
+
+}  // namespace dmls::engine

@@ -1,0 +1,192 @@
+// The thermal stages of a ProcessRun: laser (scan with a heat source) and hold (conduction).
+//
+// Both freeze the settled bed: its contact network is found once and heat is integrated alone
+// with the thermal solver, at a step chosen from stability (or given, and then sub-stepped when
+// unstable), never longer than the sampling interval, and for the laser short enough that the
+// beam moves only a fraction of its radius per step.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "engine/contact/contact_coefficients.hpp"
+#include "engine/laser/rosenthal.hpp"
+#include "engine/laser/surface_beam.hpp"
+#include "engine/laser/top_view.hpp"
+#include "engine/process/bed_walls.hpp"
+#include "engine/process/process_run.hpp"
+#include "engine/thermal/thermal_contacts.hpp"
+#include "engine/thermal/thermal_solver.hpp"
+
+namespace dmls::engine {
+
+namespace {
+
+/// The frozen bed of a thermal stage: walls, contacts and the solver.
+struct FrozenBed {
+  std::vector<Wall> walls;
+  ThermalContacts contacts;
+  ThermalSolver solver;
+  std::unique_ptr<TopView> view;  ///< the bed seen from above, when a source or radiation needs it
+  std::vector<double> exposed;    ///< per particle, m^2 (radiation)
+
+  FrozenBed(const ProcessSpec& spec, const Particles& p, double layer_top, bool need_view)
+      : walls(bed_walls(spec.bed, layer_top, FarWall::overflow_edge)),
+        contacts(
+            find_thermal_contacts(p, ContactTable(spec.materials), walls, 0.0, spec.conductance)),
+        solver(spec.materials, spec.thermal, p) {
+    if (!need_view && !spec.thermal.radiation) return;
+    const double r_min = p.empty() ? 1e-6 : *std::min_element(p.radius.begin(), p.radius.end());
+    view = std::make_unique<TopView>(p, 0.0, spec.bed.length, 0.0, spec.bed.width,
+                                     r_min / kPixelsPerRadius);
+    if (spec.thermal.radiation) exposed = view->visible_area(p.size());
+  }
+  HeatInputs inputs(const std::vector<double>* source) const {
+    return {source, exposed.empty() ? nullptr : &exposed};
+  }
+};
+
+/// The step of a thermal stage and how many stable sub-steps it takes.
+struct ThermalStep {
+  double step = 0.0;
+  int substeps = 1;
+  std::string note;
+};
+
+ThermalStep choose_step(const ProcessSpec& spec, double stable, double cap) {
+  const double safe = spec.thermal_safety * stable;
+  ThermalStep s;
+  if (spec.thermal_step) {
+    s.step = std::min(*spec.thermal_step, cap);
+    s.substeps = static_cast<int>(std::max(1.0, std::ceil(s.step / safe)));
+    s.note =
+        fmt::format("time.thermal_step {:.3g} s in {} stable sub-step(s); stable limit {:.3g} s",
+                    s.step, s.substeps, stable);
+  } else {
+    s.step = std::min(safe, cap);
+    s.note = fmt::format("thermal step {:.3g} s ({} of the stable limit {:.3g} s{})", s.step,
+                         spec.thermal_safety, stable, s.step < safe ? ", capped" : "");
+  }
+  return s;
+}
+
+/// Equal steps no longer than `longest` that end exactly at `duration`.
+std::int64_t step_count(double duration, double longest) {
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(duration / longest - 1e-9)));
+}
+
+double surface_height(const Particles& p, const ScanRectangle& area) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if (x.x < area.x_min || x.x > area.x_max || x.y < area.y_min || x.y > area.y_max) continue;
+    top = std::max(top, x.z + p.radius[i]);
+  }
+  return top;
+}
+
+RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s, double layer) {
+  const Material& m = spec.materials[static_cast<std::size_t>(spec.powder.material)];
+  double r_min = 0.5 * spec.powder.sizes.max_diameter();
+  if (!std::isfinite(r_min)) r_min = 0.5 * layer;
+  return RosenthalSource{
+      .absorbed_power = s.absorptivity * s.power,
+      .conductivity = m.conductivity,
+      .diffusivity = m.conductivity / (m.density * m.heat_capacity),
+      .speed = s.scan.speed,
+      .ambient = spec.powder.initial_temperature,
+      .max_temperature = std::isnan(s.max_temperature) ? m.liquidus : s.max_temperature,
+      .spot_radius = 0.5 * s.spot_diameter,
+      .depth = std::isnan(s.depth) ? layer : s.depth,
+      .min_distance = r_min};
+}
+
+}  // namespace
+
+void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
+  ScanSettings scan = s.scan;
+  scan.hatch_angle += (position_.layer - 1) * s.layer_rotation;
+  const ScanPath path(scan);
+  observer_->scan_path(position_.layer, path);
+  const bool surface = s.source != SourceKind::rosenthal;
+  FrozenBed bed(spec_, particles_, layer_top(), surface);
+  const double cap = std::min(
+      s.beam_travel * 0.5 * s.spot_diameter / scan.speed,
+      std::isfinite(spec_.sample_interval) ? spec_.sample_interval : path.duration() / 200.0);
+  const ThermalStep step =
+      choose_step(spec_, bed.solver.stable_step(particles_, bed.contacts, bed.walls), cap);
+  const SurfaceBeam beam{
+      s.source == SourceKind::gaussian ? BeamProfile::gaussian : BeamProfile::tophat,
+      s.absorptivity * s.power, s.spot_diameter};
+  RosenthalSource field = rosenthal_source(spec_, s, spec_.bed.layer_thickness);
+  const double surface_z = surface_height(particles_, scan.area);
+  std::vector<double> power(particles_.size(), 0.0);
+  std::vector<double> target(particles_.size());
+  const HeatLedger before = ledger_;
+  begin_sampling(report.type, path.duration());
+  const double start = time_;
+  double missed = 0.0;
+  const std::int64_t steps = step_count(path.duration(), step.step);
+  const double dt = path.duration() / static_cast<double>(steps);
+  const double sub = dt / step.substeps;
+  for (std::int64_t n = 0; n < steps; ++n) {
+    for (int k = 0; k < step.substeps; ++k) {
+      const double t = static_cast<double>(n) * dt + k * sub;
+      const BeamPose pose = path.at(t);
+      if (surface) {
+        std::fill(power.begin(), power.end(), 0.0);
+        missed += deposit_beam(*bed.view, beam, pose, power).missed * sub;
+        bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(&power));
+      } else {
+        bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(nullptr));
+        rosenthal_targets(particles_, field, path.at(t + sub), surface_z, target);
+        bed.solver.impose(particles_, target, s.keep_maximum);
+      }
+      ++report.steps;
+    }
+    time_ = start + static_cast<double>(n + 1) * dt;
+    const BeamPose now = path.at(time_ - start);
+    beam_x_ = now.x;
+    beam_y_ = now.y;
+    beam_on_ = now.on;
+    ledger_ = before;
+    ledger_ += bed.solver.ledger(particles_);
+    beam_missed_ += missed;
+    missed = 0.0;
+    observe(report.type);
+  }
+  beam_on_ = false;
+  report.time_step = step.step;
+  report.contacts = bed.contacts.pairs();
+  report.note = step.note;
+}
+
+void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
+  FrozenBed bed(spec_, particles_, layer_top(), false);
+  const double cap =
+      std::isfinite(spec_.sample_interval) ? spec_.sample_interval : s.duration / 200.0;
+  const ThermalStep step =
+      choose_step(spec_, bed.solver.stable_step(particles_, bed.contacts, bed.walls), cap);
+  const HeatLedger before = ledger_;
+  begin_sampling(report.type, s.duration);
+  const double start = time_;
+  const std::int64_t steps = step_count(s.duration, step.step);
+  const double dt = s.duration / static_cast<double>(steps);
+  for (std::int64_t n = 0; n < steps; ++n) {
+    for (int k = 0; k < step.substeps; ++k) {
+      bed.solver.step(particles_, bed.contacts, bed.walls, dt / step.substeps, bed.inputs(nullptr));
+      ++report.steps;
+    }
+    time_ = start + static_cast<double>(n + 1) * dt;
+    ledger_ = before;
+    ledger_ += bed.solver.ledger(particles_);
+    observe(report.type);
+  }
+  report.time_step = step.step;
+  report.contacts = bed.contacts.pairs();
+  report.note = step.note;
+}
+
+}  // namespace dmls::engine

@@ -1,0 +1,250 @@
+#include "process_config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "engine/contact_time_scales.hpp"
+#include "engine/io/particle_checks.hpp"
+#include "engine/io/particle_csv.hpp"
+
+namespace dmls::simulation {
+
+namespace {
+
+using config::Config;
+
+/// Fraction of the Rayleigh time used when time.step is not given.
+constexpr double kRayleighFraction = 0.15;
+
+[[noreturn]] void reject(const Config& c, const std::string& key, const std::string& message) {
+  const config::Setting* s = c.find(key);
+  config::Location where{c.source_file(), 0, 0};
+  if (s != nullptr && s->origin == config::Origin::file) where = s->where;
+  throw config::InputError(where, key, message);
+}
+
+engine::TemperatureTable table(const Config& c, const std::string& temperatures,
+                               const std::string& values) {
+  if (!c.has_value(temperatures)) return {};
+  return {c.real_list(temperatures), c.real_list(values)};
+}
+
+engine::Material material(const Config& c) {
+  engine::Material m;
+  m.density = c.real("material.density");
+  m.youngs_modulus = c.real("material.youngs_modulus");
+  m.mechanics_youngs_modulus = c.real("material.mechanics_youngs_modulus");
+  m.poisson_ratio = c.real("material.poisson_ratio");
+  m.restitution = c.real("material.restitution");
+  m.friction = c.real("material.friction");
+  m.rolling_friction = c.real("material.rolling_friction");
+  m.conductivity = c.real("material.conductivity");
+  m.heat_capacity = c.real("material.heat_capacity");
+  m.solidus = c.real("material.solidus");
+  m.liquidus = c.real("material.liquidus");
+  m.latent_heat = c.flag("thermal.latent_heat") ? c.real("material.latent_heat") : 0.0;
+  m.boiling_point = c.real("material.boiling_point");
+  m.emissivity = c.real("material.emissivity");
+  m.conductivity_table =
+      table(c, "material.conductivity_table_temperatures", "material.conductivity_table_values");
+  m.heat_capacity_table =
+      table(c, "material.heat_capacity_table_temperatures", "material.heat_capacity_table_values");
+  return m;
+}
+
+engine::Truncation truncation(const Config& c) {
+  engine::Truncation t;
+  if (auto low = c.optional_real("powder.diameter_min")) t.min = *low;
+  if (auto high = c.optional_real("powder.diameter_max")) t.max = *high;
+  return t;
+}
+
+engine::SizeDistribution sizes(const Config& c) {
+  const std::string& kind = c.text("powder.distribution");
+  const double d = c.real("powder.diameter");
+  if (kind == "normal")
+    return engine::SizeDistribution::normal(d, c.real("powder.diameter_sd"), truncation(c));
+  if (kind == "lognormal") {
+    return engine::SizeDistribution::lognormal(d, c.real("powder.log_sd"), truncation(c));
+  }
+  if (kind == "table") {
+    return engine::SizeDistribution::table(c.real_list("powder.table_diameters"),
+                                           c.real_list("powder.table_mass_fractions"));
+  }
+  return engine::SizeDistribution::mono(d);
+}
+
+/// The smallest diameter the powder holds in practice: the time step must resolve it.
+double smallest_diameter(const Config& c) {
+  const std::string& kind = c.text("powder.distribution");
+  const double d = c.real("powder.diameter");
+  double smallest = d;
+  if (kind == "normal") smallest = d - 3.0 * c.real("powder.diameter_sd");
+  if (kind == "lognormal") smallest = d * std::exp(-3.0 * c.real("powder.log_sd"));
+  if (kind == "table") {
+    const auto& list = c.real_list("powder.table_diameters");
+    smallest = *std::min_element(list.begin(), list.end());
+  }
+  if (auto low = c.optional_real("powder.diameter_min")) smallest = std::max(smallest, *low);
+  return smallest > 0.0 ? smallest : 0.1 * d;
+}
+
+engine::LaserSpec laser(const Config& c) {
+  engine::LaserSpec s;
+  const std::string& source = c.text("laser.source");
+  s.source = source == "gaussian" ? engine::SourceKind::gaussian
+             : source == "tophat" ? engine::SourceKind::tophat
+                                  : engine::SourceKind::rosenthal;
+  s.power = c.real("laser.power");
+  s.absorptivity = c.real("laser.absorptivity");
+  s.spot_diameter = c.real("laser.spot_diameter");
+  const double margin = c.real("laser.margin");
+  s.scan.area = {margin, c.real("bed.length") - margin, margin, c.real("bed.width") - margin};
+  s.scan.hatch = c.real("laser.hatch");
+  s.scan.speed = c.real("laser.speed");
+  s.scan.jump_speed = c.real("laser.jump_speed");
+  s.scan.pattern = c.text("laser.pattern") == "unidirectional" ? engine::ScanPattern::unidirectional
+                                                               : engine::ScanPattern::serpentine;
+  const std::string& start = c.text("laser.start_corner");
+  s.scan.corner = start == "xmax-ymin"   ? engine::StartCorner::xmax_ymin
+                  : start == "xmin-ymax" ? engine::StartCorner::xmin_ymax
+                  : start == "xmax-ymax" ? engine::StartCorner::xmax_ymax
+                                         : engine::StartCorner::xmin_ymin;
+  s.scan.hatch_angle = c.real("laser.hatch_angle");
+  s.layer_rotation = c.real("laser.layer_rotation");
+  if (auto cap = c.optional_real("laser.max_temperature")) s.max_temperature = *cap;
+  if (auto depth = c.optional_real("laser.rosenthal_depth")) s.depth = *depth;
+  s.keep_maximum = c.text("laser.rosenthal_update") == "maximum";
+  return s;
+}
+
+engine::StageSpec stage(const Config& c, std::size_t i) {
+  const auto key = [&](const char* leaf) { return config::entry_key("stage", i, leaf); };
+  const std::string& type = c.text(key("type"));
+  if (type == "deposit") {
+    return engine::DepositSpec{.settle_speed = c.real(key("settle_speed")),
+                               .max_duration = c.real(key("max_duration"))};
+  }
+  if (type == "recoat") return engine::RecoatSpec{.blade_speed = c.real(key("blade_speed"))};
+  if (type == "hold") return engine::HoldSpec{.duration = c.real(key("duration"))};
+  return laser(c);
+}
+
+std::vector<engine::StageSpec> stages(const Config& c) {
+  std::vector<engine::StageSpec> list;
+  for (std::size_t i = 1; i <= c.entries("stage"); ++i) list.push_back(stage(c, i));
+  if (list.empty()) {
+    list = {engine::DepositSpec{}, engine::RecoatSpec{}, laser(c), engine::HoldSpec{}};
+  }
+  return list;
+}
+
+engine::TimeStepCheck mechanics_step(const Config& c, engine::ProcessSpec& spec) {
+  const double radius = 0.5 * smallest_diameter(c);
+  constexpr double kImpactSpeed = 0.1;  // a powder falling a few tenths of a millimetre
+  const double chosen =
+      c.optional_real("time.step")
+          .value_or(
+              kRayleighFraction *
+              engine::check_time_step(1.0, spec.materials, radius, kImpactSpeed).rayleigh_time);
+  spec.mechanics_step = chosen;
+  engine::TimeStepCheck check =
+      engine::check_time_step(chosen, spec.materials, radius, kImpactSpeed);
+  if (check.verdict == engine::TimeStepCheck::Verdict::refuse && !c.flag("time.force_step")) {
+    reject(c, "time.step", check.message + " (set time.force_step = true to run anyway)");
+  }
+  return check;
+}
+
+void thermal(const Config& c, engine::ProcessSpec& spec) {
+  spec.conductance.model = c.text("thermal.conduction") == "contact-radius"
+                               ? engine::ConductanceModel::contact_radius
+                               : engine::ConductanceModel::contact_area;
+  spec.conductance.area_correction = c.flag("thermal.area_correction");
+  spec.thermal.radiation = c.flag("thermal.radiation");
+  spec.thermal.ambient_temperature = c.real("thermal.ambient_temperature");
+  if (auto t = c.optional_real("thermal.sintering_temperature")) {
+    spec.thermal.sintering_temperature = *t;
+  }
+  spec.thermal_step = c.optional_real("time.thermal_step");
+  spec.thermal_safety = c.real("time.thermal_safety");
+}
+
+/// A given bed must lie inside the bed walls and be free of overlaps deeper than a settled
+/// bed's contacts (5 % of the radius); otherwise the first step would release the stored
+/// elastic energy as an explosion.
+void check_given_particles(const Config& c, const engine::Particles& p,
+                           const engine::BedSpec& bed) {
+  if (p.empty()) reject(c, "powder.file", "the file holds no particles");
+  const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
+  const auto overlaps = engine::find_overlaps(p, 0.05 * r_min);
+  if (!overlaps.empty()) {
+    const auto& o = overlaps.front();
+    reject(c, "powder.file",
+           fmt::format("{} pairs of particles overlap by more than 5 % of a radius; the first are "
+                       "ids {} and {} (overlap {:.3g} m)",
+                       overlaps.size(), p.id[o.first], p.id[o.second], o.depth));
+  }
+  const double slack = 0.05 * r_min;
+  const engine::Box inside{{-slack, -slack, -slack},
+                           {bed.length + slack, bed.width + slack, bed.wall_height + slack}};
+  const auto outside = engine::find_outside(p, inside);
+  if (!outside.empty()) {
+    const engine::Vec3& x = p.position[outside.front()];
+    reject(c, "powder.file",
+           fmt::format("{} particles lie outside the bed (0..{:g}, 0..{:g}, 0..{:g} m); the first "
+                       "is id {} at ({:.4g}, {:.4g}, {:.4g}) m",
+                       outside.size(), bed.length, bed.width, bed.wall_height,
+                       p.id[outside.front()], x.x, x.y, x.z));
+  }
+}
+
+}  // namespace
+
+std::size_t first_thermal_stage(const engine::ProcessSpec& spec) {
+  for (std::size_t i = 0; i < spec.stages.size(); ++i) {
+    if (std::holds_alternative<engine::LaserSpec>(spec.stages[i]) ||
+        std::holds_alternative<engine::HoldSpec>(spec.stages[i])) {
+      return i;
+    }
+  }
+  return spec.stages.size();
+}
+
+ProcessSetup process_setup(const Config& c) {
+  ProcessSetup setup;
+  engine::ProcessSpec& spec = setup.spec;
+  spec.materials = {material(c)};
+  spec.bed = {c.real("bed.length"),
+              c.real("bed.width"),
+              c.real("bed.height"),
+              c.real("bed.layer_thickness"),
+              c.real("bed.plate_temperature"),
+              0};
+  spec.powder = {sizes(c), 0, c.real("bed.initial_temperature")};
+  spec.stages = stages(c);
+  spec.layers = static_cast<int>(c.integer("bed.layers"));
+  spec.gravity = c.real("bed.gravity");
+  if (c.has_value("campaign.seed"))
+    spec.seed = static_cast<std::uint64_t>(c.integer("campaign.seed"));
+  thermal(c, spec);
+  if (auto t = c.optional_real("output.timeseries_interval")) spec.sample_interval = *t;
+  if (auto t = c.optional_real("output.snapshot_interval")) spec.snapshot_interval = *t;
+  setup.time_step = mechanics_step(c, spec);
+  if (auto file = c.optional_text("powder.file")) {
+    const std::filesystem::path path = std::filesystem::path(c.source_file()).parent_path() / *file;
+    try {
+      setup.initial_particles = engine::read_particle_csv(
+          path, {spec.materials[0].density, spec.powder.initial_temperature, 0});
+    } catch (const std::exception& e) {
+      reject(c, "powder.file", e.what());
+    }
+    check_given_particles(c, *setup.initial_particles, spec.bed);
+    setup.start.stage = first_thermal_stage(spec);
+  }
+  return setup;
+}
+
+}  // namespace dmls::simulation

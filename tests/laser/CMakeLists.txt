@@ -1,0 +1,7 @@
+# Tests of engine/laser.
+target_sources(dmls_tests PRIVATE
+  test_rosenthal.cpp
+  test_scan_path.cpp
+  test_surface_beam.cpp
+  test_top_view.cpp
+)

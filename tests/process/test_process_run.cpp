@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/process/process_run.hpp"
+
+namespace dmls::engine {
+namespace {
+
+/// A small bed of 30 um powder with contacts softened as the reference bed's.
+ProcessSpec small_bed(SourceKind source) {
+  ProcessSpec spec;
+  spec.materials[0].mechanics_youngs_modulus = 5e6;
+  spec.materials[0].latent_heat = 2.7e5;
+  spec.bed.length = 0.45e-3;
+  spec.bed.width = 0.3e-3;
+  spec.bed.layer_thickness = 0.06e-3;
+  spec.bed.wall_height = 0.2e-3;
+  LaserSpec laser;
+  laser.source = source;
+  laser.power = 50.0;
+  laser.spot_diameter = 100e-6;
+  laser.scan.area = {0.05e-3, 0.4e-3, 0.05e-3, 0.25e-3};
+  laser.scan.hatch = 0.05e-3;
+  laser.scan.speed = 0.8;
+  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02},
+                 RecoatSpec{.blade_speed = 0.1}, laser, HoldSpec{.duration = 1e-3}};
+  return spec;
+}
+
+struct Recorder : ProcessObserver {
+  int samples = 0;
+  int snapshots = 0;
+  std::vector<StageReport> reports;
+  std::vector<double> times;
+  void sample(const ProcessState& s) override {
+    ++samples;
+    times.push_back(s.time);
+  }
+  void snapshot(const ProcessState&) override { ++snapshots; }
+  void stage_finished(const ProcessState&, const StageReport& r) override { reports.push_back(r); }
+};
+
+TEST(ProcessRun, MakesAFlatLayerAndClosesTheEnergyBooks) {
+  Recorder recorder;
+  ProcessRun run(small_bed(SourceKind::gaussian), recorder);
+  run.run_all();
+  ASSERT_TRUE(run.finished());
+  ASSERT_EQ(recorder.reports.size(), 4u);
+  EXPECT_EQ(recorder.reports[0].type, "deposit");
+  EXPECT_GT(recorder.reports[1].removed, 0u) << "the blade pushed no excess powder off";
+  const Particles& p = run.particles();
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
+  // The blade leaves nothing above the layer height (a particle may stick up by its overlap).
+  EXPECT_LT(top, 0.06e-3 + 3e-6);
+  EXPECT_GT(p.size(), 150u);
+  const HeatLedger& books = run.ledger();
+  EXPECT_GT(books.absorbed, 0.0);
+  EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.absorbed);
+  // The surface source shares eta P among particles and what falls on nothing while the beam is
+  // on: 4 lines of 0.35 mm at 0.8 m/s (to the step's resolution of the beam-off turns).
+  const double on_time = 4 * 0.35e-3 / 0.8;
+  EXPECT_NEAR(books.absorbed + run.beam_missed(), 50.0 * on_time, 0.02 * 50.0 * on_time);
+  EXPECT_GT(books.absorbed, 0.5 * 50.0 * on_time) << "most of the beam should hit powder";
+  for (std::size_t k = 1; k < recorder.times.size(); ++k) {
+    EXPECT_GE(recorder.times[k], recorder.times[k - 1]);
+  }
+}
+
+TEST(ProcessRun, RosenthalHeatsTheScannedPowderAndResumeContinuesTheBed) {
+  Recorder first;
+  ProcessRun bed(small_bed(SourceKind::rosenthal), first);
+  while (bed.next_stage_type() != "laser") bed.run_stage();
+  Recorder second;
+  ProcessRun run =
+      ProcessRun::resume(small_bed(SourceKind::rosenthal), second, bed.particles(), bed.position());
+  run.run_all();
+  ASSERT_EQ(second.reports.size(), 2u);
+  double peak = 0.0;
+  for (const double t : run.particles().peak_temperature) peak = std::max(peak, t);
+  EXPECT_GT(peak, 600.0);
+  EXPECT_LE(peak, 1713.0 + 1e-9) << "the Rosenthal field is capped at the liquidus";
+  EXPECT_GT(run.ledger().imposed, 0.0);
+  EXPECT_LT(std::abs(run.ledger().imbalance()), 1e-9 * run.ledger().imposed);
+}
+
+TEST(ProcessRun, RejectsInconsistentSpecs) {
+  ProcessSpec spec = small_bed(SourceKind::gaussian);
+  std::get<LaserSpec>(spec.stages[2]).scan.hatch = 0.0;
+  Recorder r;
+  EXPECT_THROW(ProcessRun(spec, r), std::invalid_argument);
+  spec = small_bed(SourceKind::gaussian);
+  std::get<LaserSpec>(spec.stages[2]).spot_diameter = 1e-3;
+  EXPECT_THROW(ProcessRun(spec, r), std::invalid_argument);
+  spec = small_bed(SourceKind::gaussian);
+  std::get<LaserSpec>(spec.stages[2]).scan.area.x_max = 1e-3;
+  EXPECT_THROW(ProcessRun(spec, r), std::invalid_argument);
+  spec = small_bed(SourceKind::gaussian);
+  std::get<LaserSpec>(spec.stages[2]).absorptivity = 1.5;
+  EXPECT_THROW(ProcessRun(spec, r), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dmls::engine
