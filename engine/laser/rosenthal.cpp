@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "engine/parallel.hpp"
 
@@ -18,7 +19,11 @@ double RosenthalSource::temperature(double xi, double distance) const {
 }
 
 void rosenthal_targets(const Particles& particles, const RosenthalSource& source,
-                       const BeamPose& beam, double surface_z, std::vector<double>& target) {
+                       const BeamPose& beam, const std::vector<double>& depth,
+                       std::vector<double>& target) {
+  if (depth.size() != particles.size()) {
+    throw std::invalid_argument("rosenthal_targets: one depth per particle expected");
+  }
   target.assign(particles.size(), std::numeric_limits<double>::quiet_NaN());
   if (!beam.on) return;
   const double spot2 = source.spot_radius * source.spot_radius;
@@ -28,11 +33,11 @@ void rosenthal_targets(const Particles& particles, const RosenthalSource& source
     const Vec3& c = particles.position[i];
     const double dx = c.x - beam.x;
     const double dy = c.y - beam.y;
-    const double depth = std::max(surface_z - c.z, 0.0);
+    const double below = depth[static_cast<std::size_t>(i)];
     const double horizontal2 = dx * dx + dy * dy;
-    if (horizontal2 > spot2 || depth > source.depth) continue;
+    if (horizontal2 > spot2 || below > source.depth) continue;
     const double xi = dx * beam.direction_x + dy * beam.direction_y;
-    target[i] = source.temperature(xi, std::sqrt(horizontal2 + depth * depth));
+    target[i] = source.temperature(xi, std::sqrt(horizontal2 + below * below));
   }
 }
 

@@ -37,10 +37,11 @@ struct RosenthalSource {
 
 /// Replaces `target` with one entry per particle: the imposed temperature, K, or NaN where the
 /// beam imposes none (beam off, centre farther than spot_radius horizontally from the beam, or
-/// deeper than `depth` below `surface_z`). A particle's depth is surface_z - z_centre, clamped at
-/// 0 for particles above the nominal surface. Each entry depends only on its particle, so the
-/// result is the same for any thread count.
+/// deeper than `source.depth`). `depth` holds each particle centre's depth below the bed surface
+/// (see depth_below_surface); it enters R as the vertical distance to the beam point. Each entry
+/// depends only on its particle, so the result is the same for any thread count.
 void rosenthal_targets(const Particles& particles, const RosenthalSource& source,
-                       const BeamPose& beam, double surface_z, std::vector<double>& target);
+                       const BeamPose& beam, const std::vector<double>& depth,
+                       std::vector<double>& target);
 
 }  // namespace dmls::engine

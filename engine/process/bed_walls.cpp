@@ -12,7 +12,7 @@ std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, FarWall far) {
     walls.push_back(std::move(wall));
   };
   add(RectangleWall({0.5 * l, 0.5 * w, 0.0}, {1, 0, 0}, {0, 1, 0}, 0.5 * l, 0.5 * w));
-  walls.back().temperature = bed.plate_temperature;
+  if (!bed.adiabatic_plate) walls.back().temperature = bed.plate_temperature;
   add(PlaneWall({0, 0, 0}, {1, 0, 0}));
   add(PlaneWall({0, 0, 0}, {0, 1, 0}));
   add(PlaneWall({0, w, 0}, {0, -1, 0}));

@@ -28,6 +28,9 @@ struct BedSpec {
   double layer_thickness = 0.2e-3;
   double plate_temperature = 294.16;
   std::int32_t wall_material = 0;
+  /// The plate exchanges no heat (an energy-balance check); otherwise it is held at
+  /// plate_temperature and conducts.
+  bool adiabatic_plate = false;
 };
 
 struct PowderSpec {
@@ -51,7 +54,7 @@ struct DepositSpec {
 struct RecoatSpec {
   double blade_speed = 0.1;
   double settle_speed = 1e-3;
-  double max_settle = 0.02;
+  double max_settle = 0.01;
 };
 
 enum class SourceKind { rosenthal, gaussian, tophat };
@@ -64,8 +67,9 @@ struct LaserSpec {
   ScanSettings scan;  ///< area, hatch, speed, pattern, corner, hatch angle of the first layer
   double layer_rotation = 0.0;  ///< added to the hatch angle per layer, rad
   /// Rosenthal: temperature cap (NaN: the powder's liquidus), depth below the bed surface of the
-  /// imposed region (NaN: the layer thickness), and whether a particle keeps the highest imposed
-  /// temperature (true) or follows the field as the beam passes.
+  /// imposed region (NaN: one mean particle diameter, the surface the beam sees), and whether a
+  /// particle keeps the highest imposed temperature (true) or follows the field as the beam
+  /// passes.
   double max_temperature = std::numeric_limits<double>::quiet_NaN();
   double depth = std::numeric_limits<double>::quiet_NaN();
   bool keep_maximum = true;

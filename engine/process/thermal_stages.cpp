@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "engine/contact/contact_coefficients.hpp"
 #include "engine/laser/rosenthal.hpp"
 #include "engine/laser/surface_beam.hpp"
+#include "engine/laser/surface_depth.hpp"
 #include "engine/laser/top_view.hpp"
 #include "engine/process/bed_walls.hpp"
 #include "engine/process/process_run.hpp"
@@ -77,20 +79,10 @@ std::int64_t step_count(double duration, double longest) {
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(duration / longest - 1e-9)));
 }
 
-double surface_height(const Particles& p, const ScanRectangle& area) {
-  double top = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3& x = p.position[i];
-    if (x.x < area.x_min || x.x > area.x_max || x.y < area.y_min || x.y > area.y_max) continue;
-    top = std::max(top, x.z + p.radius[i]);
-  }
-  return top;
-}
-
-RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s, double layer) {
+RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s) {
   const Material& m = spec.materials[static_cast<std::size_t>(spec.powder.material)];
-  double r_min = 0.5 * spec.powder.sizes.max_diameter();
-  if (!std::isfinite(r_min)) r_min = 0.5 * layer;
+  // The equivalent diameter of the mean particle volume: the powder's size scale.
+  const double diameter = std::cbrt(6.0 * spec.powder.sizes.mean_volume() / std::numbers::pi);
   return RosenthalSource{
       .absorbed_power = s.absorptivity * s.power,
       .conductivity = m.conductivity,
@@ -99,8 +91,8 @@ RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s, do
       .ambient = spec.powder.initial_temperature,
       .max_temperature = std::isnan(s.max_temperature) ? m.liquidus : s.max_temperature,
       .spot_radius = 0.5 * s.spot_diameter,
-      .depth = std::isnan(s.depth) ? layer : s.depth,
-      .min_distance = r_min};
+      .depth = std::isnan(s.depth) ? diameter : s.depth,
+      .min_distance = 0.5 * diameter};
 }
 
 }  // namespace
@@ -120,8 +112,8 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const SurfaceBeam beam{
       s.source == SourceKind::gaussian ? BeamProfile::gaussian : BeamProfile::tophat,
       s.absorptivity * s.power, s.spot_diameter};
-  RosenthalSource field = rosenthal_source(spec_, s, spec_.bed.layer_thickness);
-  const double surface_z = surface_height(particles_, scan.area);
+  RosenthalSource field = rosenthal_source(spec_, s);
+  const std::vector<double> depth = depth_below_surface(particles_, 2.0 * field.min_distance);
   std::vector<double> power(particles_.size(), 0.0);
   std::vector<double> target(particles_.size());
   const HeatLedger before = ledger_;
@@ -141,7 +133,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
         bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(&power));
       } else {
         bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(nullptr));
-        rosenthal_targets(particles_, field, path.at(t + sub), surface_z, target);
+        rosenthal_targets(particles_, field, path.at(t + sub), depth, target);
         bed.solver.impose(particles_, target, s.keep_maximum);
       }
       ++report.steps;

@@ -16,6 +16,8 @@
 #include "config/listing.hpp"
 #include "config/loader.hpp"
 #include "config/schema.hpp"
+#include "engine/dem_system.hpp"
+#include "simulation/run_simulation.hpp"
 #include "validation/validation_case.hpp"
 
 #ifndef DMLS_VERSION
@@ -74,14 +76,39 @@ int check_command(const Arguments& args) {
   return kSuccess;
 }
 
+/// The output directory: -o, else output.directory (relative to the input file), else
+/// out/<input file name without extension>.
+std::filesystem::path output_directory(const Arguments& args, const config::Config& config) {
+  if (!args.output.empty()) return args.output;
+  if (auto dir = config.optional_text("output.directory")) {
+    return std::filesystem::path(config.source_file()).parent_path() / *dir;
+  }
+  return std::filesystem::path("out") / std::filesystem::path(args.input).stem();
+}
+
 int simulate_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
-  spdlog::error(
-      "{}: the input is valid, but this version has no simulation engine yet; "
-      "nothing was run",
-      args.input);
-  return kRunFailed;
+  const std::filesystem::path directory = output_directory(args, *config);
+  try {
+    const auto progress = [](const std::string& line) { spdlog::info("{}", line); };
+    const simulation::SimulationResult result =
+        simulation::run_simulation(*config, directory, progress);
+    for (const std::string& warning : result.warnings) spdlog::warn("{}", warning);
+    spdlog::info("wrote {} ({:.1f} s)", (directory / "summary.json").string(), result.wall_seconds);
+    return kSuccess;
+  } catch (const config::InputError& rejected) {
+    for (const config::Diagnostic& problem : rejected.diagnostics()) {
+      std::cerr << problem.format() << '\n';
+    }
+    return kBadInput;
+  } catch (const engine::SimulationError& failure) {
+    spdlog::error("{}: {}", args.input, failure.what());
+    return kRunFailed;
+  } catch (const std::exception& failure) {
+    spdlog::error("{}: {}", args.input, failure.what());
+    return kRunFailed;
+  }
 }
 
 int campaign_command(const Arguments& args) {

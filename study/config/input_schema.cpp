@@ -211,6 +211,10 @@ std::vector<KeySpec> bed_keys() {
           .positive()
           .fallback(294.16)
           .doc("fixed temperature of the build plate"),
+      key("bed.adiabatic_plate")
+          .flag()
+          .fallback(false)
+          .doc("the plate exchanges no heat (instead of being held at bed.plate_temperature)"),
       key("bed.gravity")
           .quantity("m/s^2")
           .non_negative()
@@ -253,7 +257,7 @@ std::vector<KeySpec> laser_keys() {
           .positive()
           .optional()
           .doc("depth below the bed surface down to which the Rosenthal field is imposed; unset: "
-               "the layer thickness"),
+               "one particle diameter (the surface the beam sees)"),
       key("laser.rosenthal_update")
           .choice({"maximum", "follow"})
           .fallback(std::string("maximum"))

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "engine/laser/surface_depth.hpp"
 
 namespace dmls::simulation {
 
@@ -44,6 +47,51 @@ TemperatureStatistics temperature_statistics(const engine::Particles& p) {
 TemperatureStatistics temperature_statistics(const engine::Particles& p,
                                              const engine::ScanRectangle& region) {
   return statistics(p, [&](std::size_t i) { return in_region(p.position[i], region); });
+}
+
+std::vector<bool> surface_particles(const engine::Particles& p) {
+  if (p.empty()) return {};
+  double diameter = 0.0;
+  for (const double r : p.radius) diameter += 2.0 * r;
+  diameter /= static_cast<double>(p.size());
+  const std::vector<double> depth = engine::depth_below_surface(p, diameter);
+  std::vector<bool> mask(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) mask[i] = depth[i] <= 2.0 * p.radius[i];
+  return mask;
+}
+
+TemperatureStatistics temperature_statistics(const engine::Particles& p,
+                                             const engine::ScanRectangle& region,
+                                             const std::vector<bool>& mask) {
+  return statistics(p, [&](std::size_t i) { return mask[i] && in_region(p.position[i], region); });
+}
+
+double hatch_modulation(const engine::Particles& p, const engine::ScanRectangle& region,
+                        double hatch_angle, double hatch, int bins) {
+  const std::vector<bool> surface = surface_particles(p);
+  const double sx = -std::sin(hatch_angle), sy = std::cos(hatch_angle);
+  const auto across = [&](double x, double y) { return x * sx + y * sy; };
+  double origin = std::numeric_limits<double>::infinity();
+  for (const double x : {region.x_min, region.x_max}) {
+    for (const double y : {region.y_min, region.y_max}) origin = std::min(origin, across(x, y));
+  }
+  std::vector<double> sum(static_cast<std::size_t>(bins), 0.0);
+  std::vector<std::size_t> count(static_cast<std::size_t>(bins), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!surface[i] || !in_region(p.position[i], region)) continue;
+    const double phase = std::fmod(across(p.position[i].x, p.position[i].y) - origin, hatch);
+    const auto bin = std::min(static_cast<std::size_t>(phase / hatch * bins),
+                              static_cast<std::size_t>(bins - 1));
+    sum[bin] += p.temperature[i];
+    ++count[bin];
+  }
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (std::size_t b = 0; b < sum.size(); ++b) {
+    if (count[b] == 0) continue;
+    low = std::min(low, sum[b] / static_cast<double>(count[b]));
+    high = std::max(high, sum[b] / static_cast<double>(count[b]));
+  }
+  return high > low ? 0.5 * (high - low) : 0.0;
 }
 
 }  // namespace dmls::simulation

@@ -222,7 +222,8 @@ ProcessSetup process_setup(const Config& c) {
               c.real("bed.height"),
               c.real("bed.layer_thickness"),
               c.real("bed.plate_temperature"),
-              0};
+              0,
+              c.flag("bed.adiabatic_plate")};
   spec.powder = {sizes(c), 0, c.real("bed.initial_temperature")};
   spec.stages = stages(c);
   spec.layers = static_cast<int>(c.integer("bed.layers"));

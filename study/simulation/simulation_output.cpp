@@ -75,6 +75,7 @@ SimulationOutput::SimulationOutput(std::filesystem::path directory, engine::Scan
 }
 
 void SimulationOutput::sample(const engine::ProcessState& s) {
+  if (s.particles.empty()) return;  // before the first pour: no bed to describe
   TimeSeriesRow row{s.time,
                     std::string(s.stage_type),
                     s.position.layer,

@@ -38,6 +38,13 @@ Particles spheres_at(const std::vector<Vec3>& centres) {
   return p;
 }
 
+/// Depths below a flat surface at height `top`; particles above it are at depth 0.
+std::vector<double> depths(const Particles& p, double top) {
+  std::vector<double> d;
+  for (const Vec3& c : p.position) d.push_back(std::max(top - c.z, 0.0));
+  return d;
+}
+
 double relative(double a, double b) {
   return std::abs(a - b) / std::abs(b);
 }
@@ -77,7 +84,7 @@ TEST(Rosenthal, TargetsUseTheBeamFrameAndDepthBelowTheSurface) {
       {bx, by, top - 1.1e-3},       // deeper than the field reaches
   });
   std::vector<double> t{1.0, 2.0};  // replaced, not appended to
-  rosenthal_targets(p, s, {bx, by, 0.0, 1.0, true}, top, t);
+  rosenthal_targets(p, s, {bx, by, 0.0, 1.0, true}, depths(p, top), t);
   ASSERT_EQ(t.size(), p.size());
   EXPECT_LT(relative(t[0], 1376.9639651), 1e-9);
   EXPECT_LT(relative(t[1], 8257.7471546), 1e-9);
@@ -91,7 +98,7 @@ TEST(Rosenthal, TargetsUseTheBeamFrameAndDepthBelowTheSurface) {
 TEST(Rosenthal, BeamOffImposesNothing) {
   const Particles p = spheres_at({{0.0, 0.0, 0.0}, {1e-5, 0.0, 0.0}});
   std::vector<double> t;
-  rosenthal_targets(p, source(), {0.0, 0.0, 1.0, 0.0, false}, 0.0, t);
+  rosenthal_targets(p, source(), {0.0, 0.0, 1.0, 0.0, false}, depths(p, 0.0), t);
   ASSERT_EQ(t.size(), 2u);
   EXPECT_TRUE(std::isnan(t[0]) && std::isnan(t[1]));
 }
@@ -107,7 +114,7 @@ TEST(Rosenthal, AheadIsCoolerThanBehindAndAsideIsSymmetric) {
   }
   const Particles p = spheres_at(centres);
   std::vector<double> t;
-  rosenthal_targets(p, source(), {0.0, 0.0, dx, dy, true}, 0.0, t);
+  rosenthal_targets(p, source(), {0.0, 0.0, dx, dy, true}, depths(p, 0.0), t);
   for (std::size_t i = 0; i < t.size(); i += 4) {
     EXPECT_LT(t[i], t[i + 1]) << i;
     EXPECT_LT(t[i], t[i + 2]) << i;  // aside lies between ahead and behind
@@ -127,7 +134,7 @@ TEST(Rosenthal, ManyParticlesMatchTheFormulaOneByOne) {
   s.depth = 5e-4;
   const double top = 2e-4;
   std::vector<double> t;
-  rosenthal_targets(p, s, {1e-4, -2e-4, 1.0, 0.0, true}, top, t);
+  rosenthal_targets(p, s, {1e-4, -2e-4, 1.0, 0.0, true}, depths(p, top), t);
   std::size_t inside = 0;
   for (std::size_t i = 0; i < centres.size(); ++i) {
     const double x = centres[i].x - 1e-4, y = centres[i].y + 2e-4;
