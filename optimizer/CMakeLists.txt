@@ -1,7 +1,34 @@
-# Surrogates, validation and NLopt optimisation on tables of design points and responses.
-# Depends on Eigen and NLopt only, never on the engine.
+# Surrogates, validation, NLopt optimisation and sensitivity on tables of design points and
+# responses. Never depends on the engine or the study layer. GSL supplies Sobol' sequences,
+# random numbers and quantiles (private: no GSL type appears in a header).
 add_library(dmls_optimizer STATIC
+  cross_validation.cpp
+  ego.cpp
+  expected_improvement.cpp
+  factor_space.cpp
+  generalised_least_squares.cpp
+  kernel.cpp
+  kriging.cpp
+  kriging_fit.cpp
+  latin_hypercube.cpp
+  main_effects.cpp
+  model_selection.cpp
+  nlopt_support.cpp
+  optimisation_terms.cpp
+  optimise.cpp
+  polynomial_basis.cpp
+  polynomial_surface.cpp
+  robust_cholesky.cpp
+  search_space.cpp
+  sobol_indices.cpp
+  sobol_sequence.cpp
+  standardisation.cpp
+  surrogate_json.cpp
+  training_data.cpp
   unit_cube.cpp
+  validation.cpp
 )
 target_include_directories(dmls_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(dmls_optimizer PUBLIC Eigen3::Eigen NLopt::nlopt PRIVATE dmls_warnings)
+target_link_libraries(dmls_optimizer
+  PUBLIC Eigen3::Eigen NLopt::nlopt nlohmann_json::nlohmann_json
+  PRIVATE GSL::gsl dmls_warnings)

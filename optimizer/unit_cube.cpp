@@ -6,18 +6,22 @@
 
 namespace dmls::optimizer {
 
+void check_bounds(const FactorBounds& bounds) {
+  if (!std::isfinite(bounds.min) || !std::isfinite(bounds.max)) {
+    throw std::invalid_argument("bounds must be finite");
+  }
+  if (!(bounds.min < bounds.max)) throw std::invalid_argument("min must be below max");
+  if (bounds.log_scale && bounds.min <= 0.0) {
+    throw std::invalid_argument("a log scale needs positive bounds");
+  }
+}
+
 UnitCube::UnitCube(std::vector<FactorBounds> bounds) : bounds_(std::move(bounds)) {
   for (std::size_t i = 0; i < bounds_.size(); ++i) {
-    const FactorBounds& b = bounds_[i];
-    if (!std::isfinite(b.min) || !std::isfinite(b.max)) {
-      throw std::invalid_argument("factor " + std::to_string(i) + ": bounds must be finite");
-    }
-    if (!(b.min < b.max)) {
-      throw std::invalid_argument("factor " + std::to_string(i) + ": min must be below max");
-    }
-    if (b.log_scale && b.min <= 0.0) {
-      throw std::invalid_argument("factor " + std::to_string(i) +
-                                  ": a log scale needs positive bounds");
+    try {
+      check_bounds(bounds_[i]);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("factor " + std::to_string(i) + ": " + error.what());
     }
   }
 }

@@ -16,12 +16,17 @@ struct FactorBounds {
   bool log_scale = false;
 };
 
+/// Throws std::invalid_argument (naming the problem, not the factor) for bounds that cannot span
+/// a cube axis: not finite, min >= max, or a non-positive bound on a log scale.
+void check_bounds(const FactorBounds& bounds);
+
 class UnitCube {
  public:
   /// Throws std::invalid_argument for min >= max or a non-positive bound on a log scale.
   explicit UnitCube(std::vector<FactorBounds> bounds);
 
   Eigen::Index dimension() const { return static_cast<Eigen::Index>(bounds_.size()); }
+  const std::vector<FactorBounds>& bounds() const { return bounds_; }
   /// Factor values (one point per row) to unit-cube coordinates.
   Eigen::MatrixXd to_cube(const Eigen::MatrixXd& points) const;
   /// Unit-cube coordinates (one point per row) to factor values.

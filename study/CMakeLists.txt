@@ -1,6 +1,10 @@
 # The campaign layer: input schema and loading, designs, runner, responses, store; and the
 # dmls-study command line. Uses the engine; the engine never uses it.
 add_library(dmls_study STATIC
+  campaign/campaign_plan.cpp
+  campaign/campaign_runner.cpp
+  campaign/campaign_store.cpp
+  campaign/responses.cpp
   config/config.cpp
   config/consistency.cpp
   config/diagnostic.cpp
@@ -11,6 +15,15 @@ add_library(dmls_study STATIC
   config/schema.cpp
   config/units.cpp
   config/value.cpp
+  design/design_rng.cpp
+  design/discrepancy.cpp
+  design/distance_criteria.cpp
+  design/full_factorial.cpp
+  design/input_checks.cpp
+  design/latin_hypercube.cpp
+  design/maximin_latin_hypercube.cpp
+  design/sobol_design.cpp
+  design/swap_criterion.cpp
   simulation/bed_statistics.cpp
   simulation/process_config.cpp
   simulation/run_simulation.cpp
@@ -19,11 +32,17 @@ add_library(dmls_study STATIC
   validation/impact_cases.cpp
   validation/beverloo_case.cpp
   validation/conservation_case.cpp
+  validation/energy_balance_case.cpp
   validation/discharge_experiment.cpp
   validation/impact_experiment.cpp
   validation/oblique_cases.cpp
   validation/packing_case.cpp
+  validation/paper_cases.cpp
+  validation/paper_process.cpp
   validation/repose_case.cpp
+  validation/rosenthal_case.cpp
+  validation/slab_conduction_case.cpp
+  validation/sphere_pair_case.cpp
   validation/validation_case.cpp
   validation/validation_cases.cpp
 )

@@ -53,7 +53,9 @@ struct DepositSpec {
 /// above it over the far wall; then the bed settles (same criterion as deposit).
 struct RecoatSpec {
   double blade_speed = 0.1;
-  double settle_speed = 1e-3;
+  /// Looser than a deposit's: a few surface particles keep rolling on a frictional bed without
+  /// rolling resistance long after the sweep.
+  double settle_speed = 2e-3;
   double max_settle = 0.01;
 };
 

@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +21,7 @@
 #include "config/loader.hpp"
 #include "config/schema.hpp"
 #include "engine/dem_system.hpp"
+#include "campaign/campaign_runner.hpp"
 #include "simulation/run_simulation.hpp"
 #include "validation/validation_case.hpp"
 
@@ -42,6 +47,8 @@ struct Arguments {
   std::vector<std::string> validation_names;
   bool list_validations = false;
   bool full_validation = false;
+  bool dry_run = false;
+  bool restart = false;
 };
 
 void configure_logging(const GlobalOptions& options) {
@@ -111,6 +118,21 @@ int simulate_command(const Arguments& args) {
   }
 }
 
+/// Logs to `directory`/campaign.log as well as to the terminal, appending across runs.
+void log_to_file(const std::filesystem::path& directory) {
+  std::filesystem::create_directories(directory);
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(
+      (directory / "campaign.log").string());
+  file->set_pattern("[%Y-%m-%d %H:%M:%S] %l: %v");
+  file->set_level(spdlog::level::debug);
+  spdlog::default_logger()->sinks().push_back(file);
+  spdlog::default_logger()->set_level(
+      std::min(spdlog::default_logger()->level(), spdlog::level::debug));
+  for (auto& sink : spdlog::default_logger()->sinks()) {
+    if (sink != file) sink->set_level(spdlog::level::info);
+  }
+}
+
 int campaign_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
@@ -121,11 +143,34 @@ int campaign_command(const Arguments& args) {
         args.input, args.input);
     return kBadInput;
   }
-  spdlog::error(
-      "{}: the campaign is valid, but this version cannot run campaigns yet; "
-      "nothing was run",
-      args.input);
-  return kRunFailed;
+  campaign::RunOptions options;
+  options.directory = args.output.empty()
+                          ? std::filesystem::path("out") /
+                                config->optional_text("campaign.name").value_or(
+                                    std::filesystem::path(args.input).stem().string())
+                          : std::filesystem::path(args.output);
+  options.threads = args.global.threads > 0 ? args.global.threads : omp_get_num_procs();
+  options.restart = args.restart;
+  options.dry_run = args.dry_run;
+  options.terminal = isatty(fileno(stderr)) != 0 && !args.global.quiet;
+  try {
+    if (!options.dry_run) log_to_file(options.directory);
+    const campaign::CampaignOutcome outcome = campaign::run_campaign(*config, options);
+    if (options.dry_run) return kSuccess;
+    spdlog::info("campaign done: {} of {} points finished, {} failed ({} from earlier runs, {} "
+                 "bed(s) made); results in {}",
+                 outcome.done, outcome.points, outcome.failed, outcome.reused, outcome.beds_made,
+                 (options.directory / "results.csv").string());
+    return outcome.failed > 0 ? kRunFailed : kSuccess;
+  } catch (const config::InputError& rejected) {
+    for (const config::Diagnostic& problem : rejected.diagnostics()) {
+      std::cerr << problem.format() << '\n';
+    }
+    return kBadInput;
+  } catch (const campaign::StoreMismatch& mismatch) {
+    spdlog::error("{}", mismatch.what());
+    return kBadInput;
+  }
 }
 
 int reference_command(const Arguments& args) {
@@ -210,6 +255,10 @@ int run(int argc, char** argv) {
   app.add_option("campaign", args.input,
                  "campaign file to run (design, runs, fit, optimum, report)");
   app.add_option("-o,--output", args.output, "output directory (default: out/<campaign name>)");
+  app.add_flag("--dry-run", args.dry_run,
+               "print the design, the distinct beds and the estimated cost; run nothing");
+  app.add_flag("--restart", args.restart,
+               "discard the results stored in the output directory and start again");
 
   CLI::App* simulate = app.add_subcommand("simulate", "run one simulation");
   simulate->add_option("case", args.input, "simulation input file")->required();

@@ -22,13 +22,16 @@ engine::ScanRectangle scan_area(const engine::ProcessSpec& spec) {
 /// Records the scanned region's statistics as each laser stage ends, and logs every stage.
 class Observer : public SimulationOutput {
  public:
-  Observer(const std::filesystem::path& directory, engine::ScanRectangle area,
+  Observer(const std::filesystem::path& directory, const engine::ProcessSpec& spec,
            const ProgressLine& progress)
-      : SimulationOutput(directory, area), area_(area), progress_(progress) {}
+      : SimulationOutput(directory, scan_area(spec)),
+        spec_(spec),
+        area_(scan_area(spec)),
+        progress_(progress) {}
 
   void stage_finished(const engine::ProcessState& s, const engine::StageReport& r) override {
     SimulationOutput::stage_finished(s, r);
-    if (r.type == "laser") scanned_after_laser = temperature_statistics(s.particles, area_);
+    if (r.type == "laser") after_laser = laser_end(s);
     const TemperatureStatistics bed = temperature_statistics(s.particles);
     progress_(
         fmt::format("layer {} {:<7} t = {:.4g} s  {} steps of {:.3g} s  {} particles{}  "
@@ -42,9 +45,19 @@ class Observer : public SimulationOutput {
     progress_(fmt::format("warning: {}", text));
   }
 
-  std::optional<TemperatureStatistics> scanned_after_laser;
+  std::optional<LaserEnd> after_laser;
 
  private:
+  LaserEnd laser_end(const engine::ProcessState& s) const {
+    const engine::LaserSpec& laser = std::get<engine::LaserSpec>(
+        s.position.stage < spec_.stages.size() ? spec_.stages[s.position.stage] : spec_.stages[0]);
+    const double angle = laser.scan.hatch_angle + (s.position.layer - 1) * laser.layer_rotation;
+    return {temperature_statistics(s.particles, area_),
+            temperature_statistics(s.particles, area_, surface_particles(s.particles)),
+            hatch_modulation(s.particles, area_, angle, laser.scan.hatch), s.time};
+  }
+
+  const engine::ProcessSpec& spec_;
   engine::ScanRectangle area_;
   const ProgressLine& progress_;
 };
@@ -71,7 +84,7 @@ SimulationResult run_simulation(const config::Config& config,
   ProcessSetup setup = process_setup(config);
   progress(setup.time_step.message);
   std::filesystem::create_directories(directory);
-  Observer observer(directory, scan_area(setup.spec), progress);
+  Observer observer(directory, setup.spec, progress);
   engine::ProcessRun run = start_run(setup, observer, bed);
   run.run_all();
   observer.finish();
@@ -83,7 +96,7 @@ SimulationResult run_simulation(const config::Config& config,
   result.ledger = run.ledger();
   result.beam_missed = run.beam_missed();
   result.warnings = observer.notes();
-  result.scanned_after_laser = observer.scanned_after_laser;
+  result.after_laser = observer.after_laser;
   if (setup.time_step.verdict != engine::TimeStepCheck::Verdict::fine) {
     result.warnings.push_back(setup.time_step.message);
   }
@@ -108,7 +121,7 @@ BedStart make_bed(const config::Config& config, const std::filesystem::path& dir
   ProcessSetup setup = process_setup(config);
   progress(setup.time_step.message);
   std::filesystem::create_directories(directory);
-  Observer observer(directory, scan_area(setup.spec), progress);
+  Observer observer(directory, setup.spec, progress);
   std::optional<BedStart> none;
   engine::ProcessRun run = start_run(setup, observer, none);
   while (!run.finished() && run.position().layer == 1 &&
@@ -183,8 +196,11 @@ void write_summary(const std::filesystem::path& file, const SimulationResult& r,
       {"warnings", r.warnings},
       {"wall_seconds", r.wall_seconds},
   };
-  if (r.scanned_after_laser) {
-    j["scanned_region_after_laser"] = statistics_json(*r.scanned_after_laser);
+  if (r.after_laser) {
+    j["after_laser"] = {{"time", r.after_laser->time},
+                        {"scanned_region", statistics_json(r.after_laser->scanned)},
+                        {"scanned_surface", statistics_json(r.after_laser->surface)},
+                        {"hatch_modulation", r.after_laser->hatch_modulation}};
   }
   for (const engine::StageReport& s : r.stages) j["stages"].push_back(stage_json(s));
   std::ofstream out(file);

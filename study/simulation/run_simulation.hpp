@@ -27,6 +27,15 @@ struct BedStart {
   engine::ProcessPosition position;
 };
 
+/// The scanned region when a laser stage ends: all its particles, its surface (what the beam
+/// sees and the next layer is built on), and the hatch non-uniformity of the surface.
+struct LaserEnd {
+  TemperatureStatistics scanned;
+  TemperatureStatistics surface;
+  double hatch_modulation = 0.0;  ///< K
+  double time = 0.0;
+};
+
 struct SimulationResult {
   engine::ProcessSpec spec;
   std::vector<TimeSeriesRow> rows;
@@ -36,8 +45,8 @@ struct SimulationResult {
   double beam_missed = 0.0;
   double wall_seconds = 0.0;
   std::vector<std::string> warnings;
-  /// The scanned region's statistics at the end of the last laser stage (empty without one).
-  std::optional<TemperatureStatistics> scanned_after_laser;
+  /// The scanned region at the end of the last laser stage (empty without one).
+  std::optional<LaserEnd> after_laser;
 };
 
 using ProgressLine = std::function<void(const std::string&)>;

@@ -3,6 +3,8 @@
 #include <chrono>
 
 #include "validation/mechanics_cases.hpp"
+#include "validation/process_cases.hpp"
+#include "validation/thermal_cases.hpp"
 
 namespace dmls::validation {
 
@@ -38,6 +40,23 @@ const std::vector<ValidationCase>& validation_cases() {
        timed(repose_case)},
       {"beverloo", "silo discharge through three or more outlets against Beverloo's law",
        timed(beverloo_case)},
+      {"sphere-pair-conduction",
+       "two touching spheres relax to their mean as exp(-t/tau), h from the contact lens",
+       timed(sphere_pair_conduction_case)},
+      {"slab-conduction",
+       "a packed column between a hot and a cold wall heats as the 1D heat equation says",
+       timed(slab_conduction_case)},
+      {"energy-balance",
+       "a bed under the gaussian beam stores what it absorbs, less what a cold plate takes",
+       timed(energy_balance_case)},
+      {"rosenthal", "the imposed field equals the closed form of the moving point source",
+       timed(rosenthal_case)},
+      {"paper-power", "the reference model's study of laser power: 300 W against 100 W",
+       timed(paper_power_case)},
+      {"paper-speed", "the reference model's study of scan speed: 800 against 1000 mm/s",
+       timed(paper_speed_case)},
+      {"paper-hatch", "the reference model's study of hatch spacing: 0.1 against 0.2 mm",
+       timed(paper_hatch_case)},
   };
   return cases;
 }

@@ -2,29 +2,17 @@
 // check of every input file shipped under campaigns/.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "support/executable.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
+using dmls::testing::Outcome;
 
 class CommandLine : public ::testing::Test {
  protected:
@@ -37,16 +25,7 @@ class CommandLine : public ::testing::Test {
   void TearDown() override { fs::remove_all(folder_); }
 
   Outcome run(const std::string& arguments) const {
-    const fs::path out = folder_ / "stdout.txt";
-    const fs::path err = folder_ / "stderr.txt";
-    const std::string command = std::string(DMLS_EXECUTABLE) + " " + arguments + " >" +
-                                out.string() + " 2>" + err.string() + " </dev/null";
-    const int status = std::system(command.c_str());
-    Outcome outcome;
-    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    outcome.out = slurp(out);
-    outcome.err = slurp(err);
-    return outcome;
+    return dmls::testing::run_dmls(arguments, folder_);
   }
 
   fs::path write(const std::string& name, const std::string& text) const {
@@ -137,7 +116,7 @@ TEST_F(CommandLine, CampaignCommandNeedsACampaignFile) {
 TEST_F(CommandLine, ReferenceWritesTheInputReference) {
   const fs::path file = folder_ / "reference.md";
   EXPECT_EQ(run("reference -o " + file.string()).exit_code, 0);
-  EXPECT_EQ(slurp(file).rfind("# Input reference", 0), 0u);
+  EXPECT_EQ(dmls::testing::slurp(file).rfind("# Input reference", 0), 0u);
 }
 
 TEST_F(CommandLine, ValidateListsRunsAndRejectsUnknownCases) {

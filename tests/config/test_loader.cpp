@@ -55,7 +55,8 @@ TEST(Loader, EmptyFileResolvesToTheReferenceModel) {
   EXPECT_DOUBLE_EQ(config.real("laser.spot_diameter"), 300e-6);
   EXPECT_EQ(config.find("material.density")->origin, Origin::preset);
   EXPECT_EQ(config.find("laser.power")->origin, Origin::fallback);
-  EXPECT_FALSE(config.has_value("material.mechanics_youngs_modulus"));
+  // Softened contacts by default, for a DEM step ~200 times longer (docs/process-model.md).
+  EXPECT_DOUBLE_EQ(config.real("material.mechanics_youngs_modulus"), 5e6);
   EXPECT_FALSE(config.is_campaign());
   EXPECT_EQ(config.find("campaign.seed"), nullptr);
 }

@@ -1,0 +1,107 @@
+// The thermal-stage benchmark: heat conduction alone on the frozen contact network of the
+// settled benchmark bed (14,580 spheres of 30 um, bench/data/settled_14580.csv), optionally
+// under a moving gaussian beam or the Rosenthal field, as a laser stage runs it. Prints thermal
+// steps per second, particle-steps per second and contact updates per second.
+//
+//   dmls-bench-thermal --steps 2000 --threads 1 --source none|gaussian|rosenthal
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "engine/contact/contact_coefficients.hpp"
+#include "engine/io/particle_csv.hpp"
+#include "engine/laser/rosenthal.hpp"
+#include "engine/laser/surface_beam.hpp"
+#include "engine/laser/surface_depth.hpp"
+#include "engine/laser/top_view.hpp"
+#include "engine/process/bed_walls.hpp"
+#include "engine/thermal/thermal_contacts.hpp"
+#include "engine/thermal/thermal_solver.hpp"
+
+namespace {
+
+using namespace dmls::engine;
+
+struct Options {
+  int steps = 2000;
+  int threads = 0;
+  std::string source = "none";
+};
+
+Material bench_steel() {
+  Material m;
+  m.mechanics_youngs_modulus = 5e6;
+  m.latent_heat = 0.0;
+  return m;
+}
+
+/// The beam sweeping the bed along x at 0.8 m/s, one line through its middle, back and forth.
+BeamPose pose_at(double t) {
+  const double travel = std::fmod(0.8 * t, 3.0e-3);
+  const double x = travel < 1.5e-3 ? 0.15e-3 + travel : 1.65e-3 - (travel - 1.5e-3);
+  return {x, 0.45e-3, travel < 1.5e-3 ? 1.0 : -1.0, 0.0, true};
+}
+
+int run(const Options& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  Particles p = read_particle_csv(std::string(DMLS_BENCH_DATA) + "/settled_14580.csv",
+                                  {7800.0, 294.16, 0});
+  const std::vector<Material> materials{bench_steel()};
+  BedSpec bed;
+  const std::vector<Wall> walls = bed_walls(bed, 0.6e-3, FarWall::gate);
+  const ThermalContacts contacts =
+      find_thermal_contacts(p, ContactTable(materials), walls, 0.0, ConductanceSettings{});
+  ThermalSolver solver(materials, {}, p);
+  const double dt = std::min(0.5 * solver.stable_step(p, contacts, walls), 1.9e-5);
+  const TopView view(p, 0.0, 1.8e-3, 0.0, 0.9e-3, 15e-6 / kPixelsPerRadius);
+  const std::vector<double> depth = depth_below_surface(p, 30e-6);
+  const RosenthalSource field{300.0, 22.6, 22.6 / (7800.0 * 460.0), 0.8, 294.16, 1713.15,
+                              150e-6, 30e-6, 15e-6};
+  const SurfaceBeam beam{BeamProfile::gaussian, 300.0, 300e-6};
+  std::vector<double> power(p.size()), target;
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < o.steps; ++s) {
+    const BeamPose pose = pose_at(s * dt);
+    if (o.source == "gaussian") {
+      std::fill(power.begin(), power.end(), 0.0);
+      deposit_beam(view, beam, pose, power);
+      solver.step(p, contacts, walls, dt, {.source_power = &power});
+    } else {
+      solver.step(p, contacts, walls, dt);
+      if (o.source == "rosenthal") {
+        rosenthal_targets(p, field, pose, depth, target);
+        solver.impose(p, target, true);
+      }
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double steps = o.steps;
+  fmt::print("threads {}  source {}  particles {}  contacts {}  wall contacts {}  dt {:.3g} s\n",
+             omp_get_max_threads(), o.source, p.size(), contacts.pairs(),
+             contacts.wall_contacts(), dt);
+  fmt::print("{} steps in {:.3f} s: {:.0f} steps/s, {:.3g} particle-steps/s, {:.3g} contact "
+             "updates/s\n",
+             o.steps, seconds, steps / seconds, steps * p.size() / seconds,
+             steps * contacts.pairs() / seconds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"thermal-stage benchmark on the settled 14,580-sphere bed"};
+  Options o;
+  app.add_option("--steps", o.steps, "thermal steps")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "OpenMP threads (0: all)");
+  app.add_option("--source", o.source, "none, gaussian or rosenthal")
+      ->check(CLI::IsMember({"none", "gaussian", "rosenthal"}));
+  CLI11_PARSE(app, argc, argv);
+  return run(o);
+}

@@ -1,0 +1,107 @@
+#include "optimizer/ego.hpp"
+
+#include <optional>
+#include <stdexcept>
+
+#include "optimizer/expected_improvement.hpp"
+#include "optimizer/kriging_fit.hpp"
+
+namespace dmls::optimizer {
+namespace {
+
+/// +1 when minimising, -1 when maximising: improvement is always sought downwards.
+double sign(Sense sense) {
+  return sense == Sense::minimise ? 1.0 : -1.0;
+}
+
+double feasibility(const Eigen::VectorXd& point, const std::vector<FeasibilityModel>& constraints) {
+  double probability = 1.0;
+  for (const FeasibilityModel& c : constraints) {
+    const Prediction p = c.model->predict(point.transpose());
+    probability *= probability_of_feasibility(p.mean(0), p.sd(0), c.relation, c.limit);
+  }
+  return probability;
+}
+
+/// The best (signed) observed value among points the constraint models predict feasible.
+std::optional<double> best_feasible(const TrainingData& data, const BatchRequest& request) {
+  std::optional<double> best;
+  for (Eigen::Index i = 0; i < data.size(); ++i) {
+    if (feasibility(data.x().row(i).transpose(), request.constraints) < 0.5) continue;
+    const double value = sign(request.sense) * data.y()(i);
+    if (!best || value < *best) best = value;
+  }
+  return best;
+}
+
+PointFunction acquisition(const Surrogate& model, const BatchRequest& request) {
+  const std::optional<double> best = best_feasible(model.data(), request);
+  return [&model, &request, best](const Eigen::VectorXd& point) {
+    const double probability = feasibility(point, request.constraints);
+    if (!best) return probability;
+    const Prediction p = model.predict(point.transpose());
+    return expected_improvement(sign(request.sense) * p.mean(0), p.sd(0), *best) * probability;
+  };
+}
+
+/// The value a chosen point is pretended to have while the rest of the batch is chosen.
+double pretended_value(const Surrogate& model, const TrainingData& observed,
+                       const Eigen::VectorXd& point, const BatchRequest& request) {
+  if (request.strategy == BatchStrategy::kriging_believer) return model.mean(point.transpose())(0);
+  return request.sense == Sense::minimise ? observed.y().minCoeff() : observed.y().maxCoeff();
+}
+
+}  // namespace
+
+Batch propose_batch(const TrainingData& data, const SurrogateFactory& fit,
+                    const BatchRequest& request) {
+  if (request.size < 1) throw std::invalid_argument("a batch needs at least one point");
+  std::unique_ptr<Surrogate> model = fit(data);
+  Batch batch{Eigen::MatrixXd(request.size, data.space().dimension()),
+              Eigen::VectorXd(request.size)};
+  for (int q = 0; q < request.size; ++q) {
+    const OptimisationResult chosen =
+        optimise(request.space, acquisition(*model, request), Sense::maximise, {}, request.search);
+    batch.points.row(q) = chosen.point.transpose();
+    batch.acquisition(q) = chosen.objective;
+    if (q + 1 == request.size) break;
+    const Eigen::VectorXd value =
+        Eigen::VectorXd::Constant(1, pretended_value(*model, data, chosen.point, request));
+    model = model->refit(model->data().with(chosen.point.transpose(), value));
+  }
+  return batch;
+}
+
+EgoResult minimise_by_ego(const PointFunction& f, const FactorSpace& space,
+                          const Eigen::MatrixXd& initial_design, int rounds, int batch,
+                          const EgoOptions& options) {
+  if (rounds < 0 || batch < 1) {
+    throw std::invalid_argument("EGO needs rounds >= 0 and a batch of at least one point");
+  }
+  if (initial_design.cols() != space.dimension()) {
+    throw std::invalid_argument("the initial design needs one column per factor");
+  }
+  const auto evaluate = [&f](const Eigen::MatrixXd& points) {
+    Eigen::VectorXd values(points.rows());
+    for (Eigen::Index i = 0; i < points.rows(); ++i) values(i) = f(points.row(i).transpose());
+    return values;
+  };
+  const SurrogateFactory fit =
+      options.fit ? options.fit : [](const TrainingData& d) -> std::unique_ptr<Surrogate> {
+    return fit_kriging(d);
+  };
+  const BatchRequest request{
+      SearchSpace::whole(space), Sense::minimise, batch, options.strategy, {}, options.search};
+  EgoResult result{TrainingData(space, initial_design, evaluate(initial_design))};
+  for (; result.rounds < rounds; ++result.rounds) {
+    const Batch next = propose_batch(result.data, fit, request);
+    if (next.acquisition.maxCoeff() <= options.stop_improvement) break;
+    result.data = result.data.with(next.points, evaluate(next.points));
+  }
+  Eigen::Index best = 0;
+  result.best_value = result.data.y().minCoeff(&best);
+  result.best_point = result.data.x().row(best).transpose();
+  return result;
+}
+
+}  // namespace dmls::optimizer

@@ -1,0 +1,124 @@
+#include "optimizer/kriging_fit.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "optimizer/nlopt_support.hpp"
+#include "optimizer/sobol_sequence.hpp"
+
+namespace dmls::optimizer {
+namespace {
+
+/// A likelihood value for parameters whose correlation matrix cannot be factored: far worse
+/// than any real one, yet finite so BOBYQA's quadratic models stay sane.
+constexpr double infeasible_penalty = 1e10;
+
+/// The concentrated negative log-likelihood as a function of log length-scales followed, when
+/// the nugget is estimated, by its log.
+class Likelihood {
+ public:
+  Likelihood(const TrainingData& data, const KrigingOptions& options)
+      : options_(options),
+        basis_(options.form.trend, data.space().dimension()),
+        x_(data.cube_x()),
+        trend_(basis_.evaluate(x_)),
+        z_(Standardisation::of(data.y()).apply(data.y())) {}
+
+  Eigen::Index parameters() const { return x_.cols() + (options_.estimate_nugget ? 1 : 0); }
+
+  std::vector<double> lower() const {
+    return bounds(options_.min_length_scale, options_.min_nugget);
+  }
+  std::vector<double> upper() const {
+    return bounds(options_.max_length_scale, options_.max_nugget);
+  }
+
+  double negative(const std::vector<double>& theta) const {
+    try {
+      return -condition(theta).profile_log_likelihood();
+    } catch (const std::invalid_argument&) {
+      return infeasible_penalty;
+    }
+  }
+
+  GeneralisedLeastSquares condition(const std::vector<double>& theta) const {
+    return condition_kriging(options_.form.kernel, x_, trend_, z_, length_scales(theta),
+                             nugget(theta));
+  }
+
+  Eigen::VectorXd length_scales(const std::vector<double>& theta) const {
+    return Eigen::Map<const Eigen::VectorXd>(theta.data(), x_.cols()).array().exp();
+  }
+  double nugget(const std::vector<double>& theta) const {
+    return options_.estimate_nugget ? std::exp(theta.back()) : 0.0;
+  }
+
+ private:
+  std::vector<double> bounds(double length_scale, double nugget) const {
+    std::vector<double> b(static_cast<std::size_t>(x_.cols()), std::log(length_scale));
+    if (options_.estimate_nugget) b.push_back(std::log(nugget));
+    return b;
+  }
+
+  KrigingOptions options_;
+  PolynomialBasis basis_;
+  Eigen::MatrixXd x_;
+  Eigen::MatrixXd trend_;
+  Eigen::VectorXd z_;
+};
+
+void check(const KrigingOptions& options) {
+  if (options.starts < 1 || options.evaluations_per_start < 1) {
+    throw std::invalid_argument("kriging needs at least one start and one evaluation per start");
+  }
+  if (!(0.0 < options.min_length_scale && options.min_length_scale < options.max_length_scale)) {
+    throw std::invalid_argument("kriging length-scale bounds need 0 < min < max");
+  }
+  if (options.estimate_nugget &&
+      !(0.0 < options.min_nugget && options.min_nugget < options.max_nugget)) {
+    throw std::invalid_argument("kriging nugget bounds need 0 < min < max");
+  }
+}
+
+std::vector<double> best_parameters(const Likelihood& likelihood, const KrigingOptions& options) {
+  const std::vector<double> lower = likelihood.lower();
+  const std::vector<double> upper = likelihood.upper();
+  NloptFunction objective = [&](const std::vector<double>& theta) {
+    return likelihood.negative(theta);
+  };
+  nlopt::opt local(nlopt::LN_BOBYQA, static_cast<unsigned>(likelihood.parameters()));
+  local.set_lower_bounds(lower);
+  local.set_upper_bounds(upper);
+  local.set_min_objective(call_nlopt_function, &objective);
+  local.set_xtol_abs(1e-5);
+  local.set_ftol_abs(1e-9);
+  local.set_maxeval(options.evaluations_per_start);
+  const Eigen::MatrixXd starts = sobol_sequence(options.starts, likelihood.parameters());
+  NloptRun best{{}, std::numeric_limits<double>::infinity(), nlopt::FAILURE};
+  for (Eigen::Index s = 0; s < starts.rows(); ++s) {
+    std::vector<double> start(lower.size());
+    for (std::size_t k = 0; k < start.size(); ++k) {
+      start[k] = lower[k] + starts(s, static_cast<Eigen::Index>(k)) * (upper[k] - lower[k]);
+    }
+    NloptRun run = run_nlopt(local, std::move(start));
+    if (run.value < best.value) best = std::move(run);
+  }
+  return best.x;
+}
+
+}  // namespace
+
+std::unique_ptr<Kriging> fit_kriging(TrainingData data, const KrigingOptions& options) {
+  check(options);
+  require_points_for_kriging(data, options.form.trend);
+  const Likelihood likelihood(data, options);
+  const std::vector<double> theta = best_parameters(likelihood, options);
+  const double sd = Standardisation::of(data.y()).sd;
+  KrigingHyperparameters hyperparameters{likelihood.length_scales(theta), likelihood.nugget(theta),
+                                         likelihood.condition(theta).profile_variance() * sd * sd};
+  return std::make_unique<Kriging>(std::move(data), options.form, std::move(hyperparameters));
+}
+
+}  // namespace dmls::optimizer

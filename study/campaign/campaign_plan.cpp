@@ -1,0 +1,237 @@
+#include "campaign_plan.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+
+#include "campaign/responses.hpp"
+#include "design/full_factorial.hpp"
+#include "design/latin_hypercube.hpp"
+#include "design/maximin_latin_hypercube.hpp"
+#include "design/sobol_design.hpp"
+#include "optimizer/unit_cube.hpp"
+
+namespace dmls::campaign {
+
+namespace {
+
+using config::Config;
+
+[[noreturn]] void reject(const Config& c, const std::string& key, const std::string& message) {
+  const config::Setting* s = c.find(key);
+  config::Location where{c.source_file(), 0, 0};
+  if (s != nullptr && s->origin == config::Origin::file) where = s->where;
+  throw config::InputError(where, key, message);
+}
+
+/// The exact text of a value (17 digits), so that fingerprints see every change.
+std::string exact_text(const config::Value& v) {
+  return std::visit(
+      [](const auto& x) -> std::string {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, double>) {
+          return fmt::format("{:.17g}", x);
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          std::string text;
+          for (const double value : x) text += fmt::format("{:.17g},", value);
+          return text;
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return x;
+        } else {
+          return fmt::format("{}", x);
+        }
+      },
+      v);
+}
+
+/// FNV-1a over the names and values of the settings `include` selects.
+template <class Include>
+std::string fingerprint(const Config& c, Include&& include) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const config::Setting& s : c.settings()) {
+    if (!include(s.name)) continue;
+    const std::string text = s.name + "=" + (s.value ? exact_text(*s.value) : "-") + ";";
+    for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+bool starts_with(const std::string& s, const char* prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+Eigen::MatrixXd read_points(const Config& c, const std::vector<Factor>& factors);
+
+Eigen::MatrixXd unit_design(const Config& c, const std::vector<Factor>& factors,
+                            std::optional<design::SpaceFillingReport>& report) {
+  const std::string& method = c.text("design.method");
+  const int k = static_cast<int>(factors.size());
+  const int n = static_cast<int>(c.integer("design.samples"));
+  const auto seed = static_cast<std::uint64_t>(c.integer("campaign.seed"));
+  try {
+    if (method == "sobol") return design::sobol_design(n, k);
+    if (method == "factorial") return design::full_factorial(static_cast<int>(c.integer("design.levels")), k);
+    if (c.text("design.space_filling") == "none") return design::random_latin_hypercube(n, k, seed);
+    design::LatinHypercube lhs = design::maximin_latin_hypercube(n, k, seed);
+    report = lhs.report;
+    return lhs.points;
+  } catch (const std::invalid_argument& e) {
+    reject(c, method == "factorial" ? "design.levels" : "design.samples", e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<Factor> read_factors(const Config& c) {
+  std::vector<Factor> factors;
+  for (std::size_t i = 1; i <= c.entries("design.factor"); ++i) {
+    const auto key = [&](const char* leaf) { return config::entry_key("design.factor", i, leaf); };
+    Factor f;
+    f.key = c.text(key("key"));
+    f.min = c.real(key("min"));
+    f.max = c.real(key("max"));
+    f.log_scale = c.text(key("scale")) == "log";
+    f.integer = c.flag(key("integer"));
+    f.unit = c.find(f.key)->spec->unit;
+    factors.push_back(std::move(f));
+  }
+  if (factors.empty()) reject(c, "design.factor", "a campaign needs at least one [[design.factor]]");
+  return factors;
+}
+
+Plan make_plan(const Config& c) {
+  Plan plan;
+  plan.name = c.optional_text("campaign.name")
+                  .value_or(std::filesystem::path(c.source_file()).stem().string());
+  plan.method = c.text("design.method");
+  plan.factors = read_factors(c);
+  if (plan.method == "list") {
+    plan.values = read_points(c, plan.factors);
+  } else {
+    std::vector<optimizer::FactorBounds> bounds;
+    for (const Factor& f : plan.factors) bounds.push_back({f.min, f.max, f.log_scale});
+    plan.values = optimizer::UnitCube(bounds).from_cube(unit_design(c, plan.factors, plan.space_filling));
+  }
+  for (Eigen::Index j = 0; j < plan.values.cols(); ++j) {
+    if (!plan.factors[static_cast<std::size_t>(j)].integer) continue;
+    plan.values.col(j) = plan.values.col(j).array().round();
+  }
+  return plan;
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) {
+    const auto first = cell.find_first_not_of(" \t\r");
+    const auto last = cell.find_last_not_of(" \t\r");
+    cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+  }
+  return cells;
+}
+
+/// design.points: a CSV file with a header naming the factors' keys and one point per row, in
+/// the keys' SI units.
+Eigen::MatrixXd read_points(const Config& c, const std::vector<Factor>& factors) {
+  const std::filesystem::path file =
+      std::filesystem::path(c.source_file()).parent_path() / c.text("design.points");
+  std::ifstream in(file);
+  if (!in) reject(c, "design.points", fmt::format("cannot read {}", file.string()));
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::vector<std::size_t> column;
+  for (const Factor& f : factors) {
+    const auto it = std::find(header.begin(), header.end(), f.key);
+    if (it == header.end()) {
+      reject(c, "design.points", fmt::format("{}: no column named {}", file.string(), f.key));
+    }
+    column.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  std::vector<std::vector<double>> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::vector<std::string> cells = split(line);
+    std::vector<double> row;
+    for (std::size_t j = 0; j < factors.size(); ++j) {
+      const Factor& f = factors[j];
+      char* end = nullptr;
+      const double v = column[j] < cells.size() ? std::strtod(cells[column[j]].c_str(), &end) : NAN;
+      if (end == nullptr || *end != '\0' || !std::isfinite(v) || v < f.min || v > f.max) {
+        reject(c, "design.points",
+               fmt::format("{}:{}: {} must be a number within [{:g}, {:g}] {}", file.string(),
+                           number, f.key, f.min, f.max, f.unit));
+      }
+      row.push_back(v);
+    }
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) reject(c, "design.points", fmt::format("{} holds no points", file.string()));
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(rows.size()),
+                         static_cast<Eigen::Index>(factors.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t j = 0; j < factors.size(); ++j) {
+      values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+config::Config point_config(const Config& campaign, const Plan& plan, Eigen::Index row) {
+  Config point = campaign;
+  for (std::size_t j = 0; j < plan.factors.size(); ++j) {
+    point.set(plan.factors[j].key, plan.values(row, static_cast<Eigen::Index>(j)));
+  }
+  return point;
+}
+
+std::string bed_fingerprint(const Config& c) {
+  // The stages up to the first thermal one make the bed.
+  std::size_t mechanical = 0;
+  for (std::size_t i = 1; i <= c.entries("stage"); ++i) {
+    const std::string& type = c.text(config::entry_key("stage", i, "type"));
+    if (type != "deposit" && type != "recoat") break;
+    mechanical = i;
+  }
+  return fingerprint(c, [&](const std::string& name) {
+    if (starts_with(name, "stage[")) {
+      return static_cast<std::size_t>(std::stoul(name.substr(6))) <= mechanical;
+    }
+    for (const char* key : {"material.preset", "material.density", "material.mechanics_youngs_modulus",
+                            "material.poisson_ratio", "material.restitution", "material.friction",
+                            "material.rolling_friction", "bed.length", "bed.width", "bed.height",
+                            "bed.layer_thickness", "bed.initial_temperature", "bed.gravity",
+                            "time.step", "campaign.seed"}) {
+      if (name == key) return true;
+    }
+    return starts_with(name, "powder.");
+  });
+}
+
+std::string inputs_fingerprint(const Config& c) {
+  return fingerprint(c, [](const std::string& name) {
+    for (const char* prefix : {"campaign.", "design", "surrogate.", "optimize.", "report.", "output."}) {
+      if (starts_with(name, prefix)) return name == "campaign.seed";
+    }
+    return true;
+  });
+}
+
+std::vector<std::pair<std::string, double>> derived_columns(const Config& p) {
+  const double power = p.real("laser.power");
+  const double speed = p.real("laser.speed");
+  const double hatch = p.real("laser.hatch");
+  return {{"energy_density", energy_density(power, speed, hatch, p.real("bed.layer_thickness"))},
+          {"build_rate", speed * hatch}};
+}
+
+}  // namespace dmls::campaign

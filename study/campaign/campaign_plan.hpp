@@ -1,0 +1,57 @@
+#pragma once
+// A campaign's plan: its factors, its design points, and which powder bed each point needs.
+//
+// The plan is made from the resolved campaign file before anything runs: the factors
+// ([[design.factor]]: any numeric key, with bounds in its unit, linear or log, optionally whole
+// numbers), the points of the chosen design in factor units, the derived columns of every point,
+// and each point's bed fingerprint. Points whose beds have the same fingerprint share one bed.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "design/maximin_latin_hypercube.hpp"
+
+namespace dmls::campaign {
+
+struct Factor {
+  std::string key;  ///< dotted input key, "laser.power"
+  double min = 0.0;
+  double max = 0.0;
+  bool log_scale = false;
+  bool integer = false;
+  std::string unit;  ///< SI unit of the key
+};
+
+struct Plan {
+  std::string name;
+  std::string method;
+  std::vector<Factor> factors;
+  Eigen::MatrixXd values;  ///< one point per row, factor units
+  std::optional<design::SpaceFillingReport> space_filling;
+};
+
+std::vector<Factor> read_factors(const config::Config& config);
+
+/// The design of the campaign; throws config::InputError naming the key when the design cannot
+/// be made (a sample count the method cannot produce, an unreadable points file, ...).
+Plan make_plan(const config::Config& config);
+
+/// The input of point `row`: the campaign's input with the factors set to the point's values.
+config::Config point_config(const config::Config& campaign, const Plan& plan, Eigen::Index row);
+
+/// A fingerprint of everything the powder bed depends on (material, powder, bed, the deposit and
+/// recoat stages, the mechanics time step, the seed) and nothing else.
+std::string bed_fingerprint(const config::Config& config);
+
+/// A fingerprint of everything the results depend on except the design itself: points of two
+/// campaigns with the same inputs fingerprint and factor values have the same results.
+std::string inputs_fingerprint(const config::Config& config);
+
+/// Names and values of the derived columns of a point (energy density, build rate).
+std::vector<std::pair<std::string, double>> derived_columns(const config::Config& point);
+
+}  // namespace dmls::campaign

@@ -1,0 +1,320 @@
+#include "campaign_runner.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <cmath>
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "campaign/responses.hpp"
+#include "design/full_factorial.hpp"
+#include "design/latin_hypercube.hpp"
+#include "design/maximin_latin_hypercube.hpp"
+#include "design/sobol_design.hpp"
+#include "engine/dem_system.hpp"
+#include "optimizer/unit_cube.hpp"
+#include "simulation/run_simulation.hpp"
+
+namespace dmls::campaign {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Extra points for a Latin-hypercube campaign asked for more samples than it ran: a maximin
+/// Latin hypercube of the missing count, seeded after the stored points (the union is no longer
+/// one Latin hypercube; docs/designs.md).
+Eigen::MatrixXd extra_points(const config::Config& c, const Plan& plan, Eigen::Index stored) {
+  const Eigen::Index missing = plan.values.rows() - stored;
+  if (plan.method == "sobol") return plan.values.bottomRows(missing);
+  std::vector<optimizer::FactorBounds> bounds;
+  for (const Factor& f : plan.factors) bounds.push_back({f.min, f.max, f.log_scale});
+  const auto seed = static_cast<std::uint64_t>(c.integer("campaign.seed")) +
+                    static_cast<std::uint64_t>(stored);
+  Eigen::MatrixXd cube =
+      missing == 1 ? Eigen::MatrixXd(design::random_latin_hypercube(1, static_cast<int>(plan.factors.size()), seed))
+                   : design::maximin_latin_hypercube(static_cast<int>(missing),
+                                                     static_cast<int>(plan.factors.size()), seed)
+                         .points;
+  Eigen::MatrixXd values = optimizer::UnitCube(bounds).from_cube(cube);
+  for (Eigen::Index j = 0; j < values.cols(); ++j) {
+    if (plan.factors[static_cast<std::size_t>(j)].integer) {
+      values.col(j) = values.col(j).array().round();
+    }
+  }
+  return values;
+}
+
+std::string describe_error(const std::exception& e) {
+  if (const auto* input = dynamic_cast<const config::InputError*>(&e)) {
+    std::string text;
+    for (const config::Diagnostic& d : input->diagnostics()) {
+      text += (text.empty() ? "" : "; ") + d.format();
+    }
+    return text;
+  }
+  return e.what();
+}
+
+}  // namespace
+
+Plan plan_for(const config::Config& config, const fs::path& directory) {
+  Plan plan = make_plan(config);
+  const fs::path manifest = directory / "manifest.json";
+  if (!fs::exists(manifest) || plan.method == "list" || plan.method == "factorial") return plan;
+  std::ifstream in(manifest);
+  const nlohmann::json stored = nlohmann::json::parse(in);
+  const auto& points = stored.at("points");
+  const auto n = static_cast<Eigen::Index>(points.size());
+  if (stored.at("method") != plan.method || n >= plan.values.rows() ||
+      points.at(0).size() != static_cast<std::size_t>(plan.values.cols())) {
+    return plan;
+  }
+  Eigen::MatrixXd values(plan.values.rows(), plan.values.cols());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      values(i, j) = points.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(j));
+    }
+  }
+  values.bottomRows(plan.values.rows() - n) = extra_points(config, plan, n);
+  plan.values = values;
+  plan.space_filling.reset();
+  return plan;
+}
+
+namespace {
+
+/// One campaign run: the plan, the store, the beds, the workers and the progress display.
+class Run {
+ public:
+  Run(const config::Config& config, const RunOptions& options)
+      : config_(config),
+        options_(options),
+        plan_(plan_for(config, options.directory)),
+        store_(options.directory, plan_, config, options.restart) {}
+
+  CampaignOutcome go() {
+    records_ = store_.records();
+    outcome_.points = static_cast<int>(plan_.values.rows());
+    std::vector<int> pending;
+    for (int id = 1; id <= outcome_.points; ++id) {
+      if (records_.count(id) && records_.at(id).ok) continue;
+      pending.push_back(id);
+    }
+    outcome_.reused = outcome_.points - static_cast<int>(pending.size());
+    spdlog::info("campaign '{}': {} points, {} finished before, {} to run", plan_.name,
+                 outcome_.points, outcome_.reused, pending.size());
+    make_beds(pending);
+    run_points(pending);
+    for (const auto& [id, r] : records_) {
+      outcome_.done += r.ok ? 1 : 0;
+      outcome_.failed += r.ok ? 0 : 1;
+    }
+    return outcome_;
+  }
+
+ private:
+  void make_beds(const std::vector<int>& pending) {
+    for (const int id : pending) {
+      const config::Config point = point_config(config_, plan_, id - 1);
+      const std::string fingerprint = bed_fingerprint(point);
+      if (beds_.count(fingerprint)) continue;
+      if (auto stored = store_.load_bed(fingerprint)) {
+        beds_.emplace(fingerprint, std::move(*stored));
+        continue;
+      }
+      spdlog::info("making bed {} (for point {} and all that share it) on {} threads",
+                   fingerprint, id, options_.threads);
+      const auto start = Clock::now();
+      omp_set_num_threads(options_.threads);
+      simulation::BedStart bed = simulation::make_bed(
+          point, store_.bed_directory(fingerprint),
+          [](const std::string& line) { spdlog::info("  bed: {}", line); });
+      store_.save_bed(fingerprint, bed);
+      spdlog::info("bed {}: {} particles in {:.1f} s", fingerprint, bed.particles.size(),
+                   seconds_since(start));
+      beds_.emplace(fingerprint, std::move(bed));
+      ++outcome_.beds_made;
+    }
+  }
+
+  PointRecord run_point(int id) {
+    const auto start = Clock::now();
+    PointRecord r;
+    r.id = id;
+    try {
+      const config::Config point = point_config(config_, plan_, id - 1);
+      r.bed = bed_fingerprint(point);
+      // What an interrupted attempt left (half-written files) is discarded: the point starts over.
+      fs::remove_all(store_.point_directory(id));
+      const simulation::SimulationResult result = simulation::run_simulation(
+          point, store_.point_directory(id),
+          [id](const std::string& line) { spdlog::debug("point {}: {}", id, line); },
+          beds_.at(r.bed));
+      r.responses = compute_responses(result);
+      r.ok = true;
+    } catch (const std::exception& e) {
+      r.error = describe_error(e);
+      r.responses.assign(response_specs().size(), NAN);
+    }
+    r.wall_seconds = seconds_since(start);
+    return r;
+  }
+
+  void run_points(const std::vector<int>& pending) {
+    if (pending.empty()) {
+      store_.write_tables(plan_, config_, records_);
+      return;
+    }
+    const int workers = std::max(1, std::min(options_.threads, static_cast<int>(pending.size())));
+    const int threads_each = std::max(1, options_.threads / workers);
+    spdlog::info("running {} points: {} at a time, {} thread(s) each", pending.size(), workers,
+                 threads_each);
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    const auto start = Clock::now();
+    for (int w = 0; w < workers; ++w) {
+      pool.emplace_back([&, threads_each] {
+        omp_set_num_threads(threads_each);
+        for (std::size_t k = next++; k < pending.size(); k = next++) {
+          PointRecord r = run_point(pending[k]);
+          store_.record(r);
+          std::lock_guard lock(mutex_);
+          finished_.push_back(std::move(r));
+          ready_.notify_one();
+        }
+      });
+    }
+    collect(pending.size(), start);
+    for (std::thread& t : pool) t.join();
+    if (options_.terminal) std::cerr << '\n';
+  }
+
+  /// The single writer: takes finished points from the workers, rewrites the tables, reports.
+  void collect(std::size_t expected, Clock::time_point start) {
+    for (std::size_t seen = 0; seen < expected;) {
+      std::vector<PointRecord> batch;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return !finished_.empty(); });
+        batch.swap(finished_);
+      }
+      for (PointRecord& r : batch) {
+        report_point(r);
+        records_[r.id] = std::move(r);
+      }
+      seen += batch.size();
+      store_.write_tables(plan_, config_, records_);
+      show_progress(seen, expected, start);
+    }
+  }
+
+  void report_point(const PointRecord& r) {
+    if (r.ok) {
+      spdlog::log(options_.terminal ? spdlog::level::debug : spdlog::level::info,
+                  "point {} done in {:.1f} s", r.id, r.wall_seconds);
+    } else {
+      spdlog::warn("point {} failed: {}", r.id, r.error);
+    }
+  }
+
+  void show_progress(std::size_t seen, std::size_t expected, Clock::time_point start) {
+    int failed = 0;
+    for (const auto& [id, r] : records_) failed += r.ok ? 0 : 1;
+    const double elapsed = seconds_since(start);
+    const double eta = elapsed / static_cast<double>(seen) * static_cast<double>(expected - seen);
+    const std::string line =
+        fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {:.0f} s", seen + static_cast<std::size_t>(outcome_.reused),
+                    outcome_.points, failed, elapsed, eta);
+    if (options_.terminal) {
+      std::cerr << '\r' << line << "   " << std::flush;
+    } else {
+      spdlog::info("{}", line);
+    }
+  }
+
+  const config::Config& config_;
+  RunOptions options_;
+  Plan plan_;
+  CampaignStore store_;
+  std::map<int, PointRecord> records_;
+  std::map<std::string, simulation::BedStart> beds_;
+  CampaignOutcome outcome_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<PointRecord> finished_;
+};
+
+/// Particle-steps per second per thread of the mechanics on a settling bed (docs/performance.md).
+constexpr double kParticleStepsPerThreadSecond = 4e6;
+
+/// A rough cost of making the campaign's bed: the poured particle count times the steps of the
+/// fall, settling and sweep, at the measured speed of the mechanics.
+double estimate_bed_seconds(const config::Config& config, int threads) {
+  const simulation::ProcessSetup setup = simulation::process_setup(config);
+  const engine::ProcessSpec& s = setup.spec;
+  const double particles = 1.3 * 0.6 * s.bed.length * s.bed.width * s.bed.layer_thickness /
+                           s.powder.sizes.mean_volume();
+  const double fall = std::sqrt(2.0 * 2.6 * s.bed.layer_thickness / s.gravity);
+  const double sweep = (s.bed.length / engine::RecoatSpec{}.blade_speed);
+  const double steps = (fall + 0.005 + sweep + 0.005) / s.mechanics_step;
+  return particles * steps / (kParticleStepsPerThreadSecond * threads);
+}
+
+void describe(const config::Config& config, const RunOptions& options) {
+  const Plan plan = plan_for(config, options.directory);
+  std::map<std::string, std::vector<int>> beds;
+  std::cout << fmt::format("campaign '{}': {} design, {} points\n\n  id", plan.name, plan.method,
+                           plan.values.rows());
+  for (const Factor& f : plan.factors) std::cout << fmt::format("  {:>14}", f.key);
+  std::cout << fmt::format("  {:>14}\n", "bed");
+  for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
+    const std::string fingerprint = bed_fingerprint(point_config(config, plan, i));
+    beds[fingerprint].push_back(static_cast<int>(i) + 1);
+    std::cout << fmt::format("  {:>2}", i + 1);
+    for (Eigen::Index j = 0; j < plan.values.cols(); ++j) {
+      std::cout << fmt::format("  {:>14.6g}", plan.values(i, j));
+    }
+    std::cout << fmt::format("  {:>14}\n", fingerprint.substr(0, 8));
+  }
+  if (plan.space_filling) {
+    const design::SpaceFillingReport& r = *plan.space_filling;
+    std::cout << fmt::format(
+        "\nspace filling: minimum distance {:.4f} (random LHS {:.4f}), centred L2 discrepancy "
+        "{:.5f} (random LHS {:.5f})\n",
+        r.min_distance, r.random_min_distance, r.discrepancy, r.random_discrepancy);
+  }
+  std::cout << fmt::format("\n{} distinct bed(s); estimated cost: about {:.0f} s per bed "
+                           "(mechanics) and {:.0f} s per point on {} thread(s)\n",
+                           beds.size(), estimate_bed_seconds(config, options.threads), 2.0,
+                           options.threads);
+}
+
+}  // namespace
+
+CampaignOutcome run_campaign(const config::Config& config, const RunOptions& options) {
+  if (options.dry_run) {
+    describe(config, options);
+    return {};
+  }
+  Run run(config, options);
+  return run.go();
+}
+
+}  // namespace dmls::campaign

@@ -1,0 +1,308 @@
+#include "campaign_store.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "campaign/responses.hpp"
+#include "engine/io/snapshot_hdf5.hpp"
+#include "reports/csv_table.hpp"
+#include "store/hdf5_writer.hpp"
+
+namespace dmls::campaign {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+void write_atomically(const fs::path& file, const std::string& text) {
+  const fs::path temporary = file.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write the file", temporary.string()));
+  }
+  fs::rename(temporary, file);
+}
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return json::parse(in);
+}
+
+json factors_json(const Plan& plan) {
+  json list = json::array();
+  for (const Factor& f : plan.factors) {
+    list.push_back({{"key", f.key}, {"min", f.min}, {"max", f.max}, {"log", f.log_scale},
+                    {"integer", f.integer}, {"unit", f.unit}});
+  }
+  return list;
+}
+
+json points_json(const Eigen::MatrixXd& values) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < values.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < values.cols(); ++j) row.push_back(values(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json manifest(const Plan& plan, const config::Config& config) {
+  return {{"campaign", plan.name},
+          {"inputs", inputs_fingerprint(config)},
+          {"method", plan.method},
+          {"factors", factors_json(plan)},
+          {"points", points_json(plan.values)}};
+}
+
+/// Why the stored campaign cannot be continued by this one; empty when it can.
+std::string mismatch(const json& stored, const json& wanted) {
+  if (stored.at("campaign") != wanted.at("campaign")) {
+    return fmt::format("it holds the campaign '{}'", stored.at("campaign").get<std::string>());
+  }
+  if (stored.at("inputs") != wanted.at("inputs")) {
+    return "the simulation inputs of the campaign file changed since its points were run";
+  }
+  if (stored.at("factors") != wanted.at("factors") || stored.at("method") != wanted.at("method")) {
+    return "the design's factors or method changed";
+  }
+  const json& old_points = stored.at("points");
+  const json& new_points = wanted.at("points");
+  if (new_points.size() < old_points.size()) return "the design has fewer points than were run";
+  for (std::size_t i = 0; i < old_points.size(); ++i) {
+    if (old_points[i] != new_points[i]) return fmt::format("design point {} changed", i + 1);
+  }
+  return {};
+}
+
+std::vector<std::vector<double>> read_csv_columns(const fs::path& file,
+                                                  std::vector<std::string>& header) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  header.clear();
+  std::stringstream names(line);
+  for (std::string cell; std::getline(names, cell, ',');) header.push_back(cell);
+  std::vector<std::vector<double>> columns(header.size());
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::size_t j = 0;
+    for (std::string cell; std::getline(cells, cell, ',') && j < header.size(); ++j) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      columns[j].push_back(end != cell.c_str() && *end == '\0' ? v : NAN);
+    }
+  }
+  return columns;
+}
+
+}  // namespace
+
+CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config::Config& config,
+                             bool restart)
+    : directory_(std::move(directory)) {
+  const fs::path file = directory_ / "manifest.json";
+  const json wanted = manifest(plan, config);
+  if (fs::exists(file) && !restart) {
+    const std::string why = mismatch(read_json(file), wanted);
+    if (!why.empty()) {
+      throw StoreMismatch(fmt::format(
+          "{}: cannot continue the campaign there: {}; run with --restart to discard its results "
+          "or choose another output directory with -o",
+          directory_.string(), why));
+    }
+  } else if (fs::exists(directory_) && restart) {
+    for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
+    for (const char* name : {"results.csv", "design.csv", "campaign.h5", "manifest.json"}) {
+      fs::remove(directory_ / name);
+    }
+  } else if (fs::exists(directory_) && !fs::is_empty(directory_) &&
+             !fs::exists(directory_ / "campaign.log")) {
+    throw StoreMismatch(fmt::format(
+        "{}: the directory is not empty and holds no campaign; choose another with -o",
+        directory_.string()));
+  }
+  fs::create_directories(directory_ / "points");
+  fs::create_directories(directory_ / "beds");
+  write_atomically(file, wanted.dump(1) + "\n");
+  std::ifstream source(config.source_file(), std::ios::binary);
+  std::stringstream text;
+  text << source.rdbuf();
+  write_atomically(directory_ / "campaign.toml", text.str());
+}
+
+fs::path CampaignStore::point_directory(int id) const {
+  return directory_ / "points" / fmt::format("{:06d}", id);
+}
+
+fs::path CampaignStore::bed_directory(const std::string& fingerprint) const {
+  return directory_ / "beds" / fingerprint;
+}
+
+std::map<int, PointRecord> CampaignStore::records() const {
+  std::map<int, PointRecord> found;
+  for (const auto& entry : fs::directory_iterator(directory_ / "points")) {
+    const fs::path file = entry.path() / "result.json";
+    if (!fs::exists(file)) continue;
+    const json j = read_json(file);
+    PointRecord r;
+    r.id = j.at("id");
+    r.ok = j.at("status") == "done";
+    for (const auto& v : j.at("responses")) r.responses.push_back(v.is_null() ? NAN : v.get<double>());
+    r.error = j.value("error", "");
+    r.bed = j.value("bed", "");
+    r.wall_seconds = j.value("wall_seconds", 0.0);
+    found[r.id] = r;
+  }
+  return found;
+}
+
+void CampaignStore::record(const PointRecord& r) const {
+  json responses = json::array();
+  for (const double v : r.responses) responses.push_back(std::isfinite(v) ? json(v) : json());
+  const json j = {{"id", r.id},           {"status", r.ok ? "done" : "failed"},
+                  {"responses", responses}, {"error", r.error},
+                  {"bed", r.bed},         {"wall_seconds", r.wall_seconds}};
+  fs::create_directories(point_directory(r.id));
+  write_atomically(point_directory(r.id) / "result.json", j.dump(1) + "\n");
+}
+
+std::optional<simulation::BedStart> CampaignStore::load_bed(const std::string& fingerprint) const {
+  const fs::path dir = bed_directory(fingerprint);
+  if (!fs::exists(dir / "position.json")) return std::nullopt;
+  const json p = read_json(dir / "position.json");
+  const auto names = engine::list_snapshots(dir / "bed.h5");
+  engine::Snapshot snapshot = engine::read_snapshot(dir / "bed.h5", names.back());
+  return simulation::BedStart{std::move(snapshot.particles),
+                              {p.at("layer"), p.at("stage"), p.at("time")}};
+}
+
+void CampaignStore::save_bed(const std::string& fingerprint, const simulation::BedStart& bed) const {
+  const fs::path dir = bed_directory(fingerprint);
+  fs::create_directories(dir);
+  fs::remove(dir / "bed.h5");
+  engine::SnapshotWriter(dir / "bed.h5")
+      .write(bed.particles, bed.position.time, 0, "bed");
+  const json p = {{"layer", bed.position.layer}, {"stage", bed.position.stage},
+                  {"time", bed.position.time}};
+  write_atomically(dir / "position.json", p.dump(1) + "\n");  // last: marks the bed complete
+}
+
+namespace {
+
+reports::CsvTable design_table(const Plan& plan, const config::Config& config, bool results,
+                               const std::map<int, PointRecord>& records) {
+  // The results repeat the derived columns among the responses, so they are listed once there.
+  std::vector<std::string> header{"id"};
+  for (const Factor& f : plan.factors) header.push_back(f.key);
+  if (!results) {
+    for (const auto& [name, value] : derived_columns(config)) header.push_back(name);
+  } else {
+    header.push_back("status");
+    for (const ResponseSpec& s : response_specs()) header.push_back(s.name);
+    header.push_back("error");
+  }
+  reports::CsvTable table(header);
+  for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
+    const int id = static_cast<int>(i) + 1;
+    std::vector<reports::CsvCell> row{static_cast<long long>(id)};
+    for (Eigen::Index j = 0; j < plan.values.cols(); ++j) row.push_back(plan.values(i, j));
+    if (!results) {
+      for (const auto& [name, value] : derived_columns(point_config(config, plan, i))) {
+        row.push_back(value);
+      }
+    } else {
+      const auto found = records.find(id);
+      row.push_back(found == records.end() ? "pending" : found->second.ok ? "done" : "failed");
+      for (std::size_t k = 0; k < response_specs().size(); ++k) {
+        const bool has = found != records.end() && k < found->second.responses.size();
+        row.push_back(has ? found->second.responses[k] : NAN);
+      }
+      row.push_back(found == records.end() ? std::string() : found->second.error);
+    }
+    table.add_row(std::move(row));
+  }
+  return table;
+}
+
+void write_point_hdf5(store::Hdf5Writer& h5, const fs::path& point_dir, const std::string& group,
+                      const PointRecord& r) {
+  h5.group(group);
+  h5.attribute(group, "status", r.ok ? "done" : "failed");
+  h5.attribute(group, "error", r.error);
+  h5.attribute(group, "bed", r.bed);
+  h5.group(group + "/responses");
+  for (std::size_t k = 0; k < response_specs().size() && k < r.responses.size(); ++k) {
+    h5.write(group + "/responses/" + response_specs()[k].name, std::vector<double>{r.responses[k]},
+             response_specs()[k].unit);
+  }
+  const fs::path series = point_dir / "timeseries.csv";
+  if (!r.ok || !fs::exists(series)) return;
+  std::vector<std::string> header;
+  const auto columns = read_csv_columns(series, header);
+  h5.group(group + "/timeseries");
+  for (std::size_t j = 0; j < header.size(); ++j) {
+    if (header[j] == "stage") continue;
+    h5.write(group + "/timeseries/" + header[j], columns[j]);
+  }
+}
+
+}  // namespace
+
+void CampaignStore::write_tables(const Plan& plan, const config::Config& config,
+                                 const std::map<int, PointRecord>& records) const {
+  design_table(plan, config, false, records).write(directory_ / "design.csv");
+  design_table(plan, config, true, records).write(directory_ / "results.csv");
+  const fs::path temporary = directory_ / "campaign.h5.tmp";
+  {
+    store::Hdf5Writer h5(temporary, store::Hdf5Writer::Mode::create);
+    h5.group("/campaign");
+    std::ifstream source(directory_ / "campaign.toml", std::ios::binary);
+    std::stringstream text;
+    text << source.rdbuf();
+    h5.attribute("/campaign", "name", plan.name);
+    h5.attribute("/campaign", "file", text.str());
+    h5.attribute("/campaign", "inputs_fingerprint", inputs_fingerprint(config));
+    h5.group("/design");
+    h5.attribute("/design", "method", plan.method);
+    std::vector<std::string> names, units;
+    std::vector<double> low, high;
+    for (const Factor& f : plan.factors) {
+      names.push_back(f.key);
+      units.push_back(f.unit);
+      low.push_back(f.min);
+      high.push_back(f.max);
+    }
+    h5.write("/design/factors", names);
+    h5.write("/design/units", units);
+    h5.write("/design/min", low);
+    h5.write("/design/max", high);
+    h5.group("/design/values");
+    for (Eigen::Index j = 0; j < plan.values.cols(); ++j) {
+      const Eigen::VectorXd column = plan.values.col(j);
+      h5.write("/design/values/" + plan.factors[static_cast<std::size_t>(j)].key,
+               std::vector<double>(column.data(), column.data() + column.size()),
+               plan.factors[static_cast<std::size_t>(j)].unit);
+    }
+    h5.group("/points");
+    for (const auto& [id, r] : records) {
+      write_point_hdf5(h5, point_directory(id), fmt::format("/points/{:06d}", id), r);
+    }
+    h5.group("/beds");
+    for (const auto& entry : fs::directory_iterator(directory_ / "beds")) {
+      const std::string group = "/beds/" + entry.path().filename().string();
+      h5.group(group);
+      h5.attribute(group, "file", fs::relative(entry.path() / "bed.h5", directory_).string());
+    }
+  }
+  fs::rename(temporary, directory_ / "campaign.h5");
+}
+
+}  // namespace dmls::campaign

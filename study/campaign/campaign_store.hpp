@@ -1,0 +1,74 @@
+#pragma once
+// The campaign's output directory: the store of its design, its points' results and its beds.
+//
+//   manifest.json        the campaign's identity: name, inputs fingerprint, factors, design
+//   campaign.toml        a copy of the campaign file as run
+//   design.csv           one row per point: id, factors, derived columns
+//   results.csv          design.csv plus status, responses and the error of failed points
+//   campaign.h5          all of it for h5py/h5dump, plus every point's time series (docs/store.md)
+//   points/000001/       each point's simulation output; result.json marks it finished
+//   beds/<fingerprint>/  each distinct powder bed: bed.h5 (a snapshot) and position.json
+//   campaign.log         the log of every run of the campaign
+//
+// Fault tolerance: a point is finished when its result.json exists, and that file is written to
+// a temporary name and renamed, so a run killed at any moment leaves either no record or a whole
+// one; the tables and campaign.h5 are rebuilt from the records (also through a rename) by one
+// thread. Resuming reads the records and runs only the points without one.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign/campaign_plan.hpp"
+#include "config/config.hpp"
+#include "simulation/run_simulation.hpp"
+
+namespace dmls::campaign {
+
+struct PointRecord {
+  int id = 0;  ///< 1-based row of the design
+  bool ok = false;
+  std::vector<double> responses;  ///< in response_specs() order (NaN when failed)
+  std::string error;
+  std::string bed;  ///< bed fingerprint
+  double wall_seconds = 0.0;
+};
+
+/// Thrown when the directory holds another campaign, or this one with changed inputs.
+class StoreMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class CampaignStore {
+ public:
+  /// Opens (or creates) the store of `plan` in `directory`. Throws StoreMismatch when the
+  /// directory holds a different campaign or one whose inputs or first points differ, unless
+  /// `restart`, which empties it first.
+  CampaignStore(std::filesystem::path directory, const Plan& plan, const config::Config& config,
+                bool restart);
+
+  const std::filesystem::path& directory() const { return directory_; }
+  std::filesystem::path point_directory(int id) const;
+  std::filesystem::path bed_directory(const std::string& fingerprint) const;
+
+  /// The records of finished (done or failed) points, by id.
+  std::map<int, PointRecord> records() const;
+  /// Writes one point's record atomically.
+  void record(const PointRecord& point) const;
+
+  /// A stored bed, if this fingerprint was made before.
+  std::optional<simulation::BedStart> load_bed(const std::string& fingerprint) const;
+  void save_bed(const std::string& fingerprint, const simulation::BedStart& bed) const;
+
+  /// Rewrites design.csv, results.csv and campaign.h5 from the records.
+  void write_tables(const Plan& plan, const config::Config& config,
+                    const std::map<int, PointRecord>& records) const;
+
+ private:
+  std::filesystem::path directory_;
+};
+
+}  // namespace dmls::campaign

@@ -1,0 +1,111 @@
+#include "responses.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dmls::campaign {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+const engine::LaserSpec* first_laser(const engine::ProcessSpec& spec) {
+  for (const engine::StageSpec& s : spec.stages) {
+    if (const auto* laser = std::get_if<engine::LaserSpec>(&s)) return laser;
+  }
+  return nullptr;
+}
+
+struct RegionHistory {
+  double sintered = kNaN;
+  double molten = kNaN;
+  double time_above = kNaN;
+};
+
+/// Thermal history of the scanned region's particles at the end of the run.
+RegionHistory region_history(const simulation::SimulationResult& r, const engine::LaserSpec& laser) {
+  const engine::Particles& p = r.particles;
+  const engine::Material& m = r.spec.materials[static_cast<std::size_t>(r.spec.powder.material)];
+  const double threshold = std::isnan(r.spec.thermal.sintering_temperature)
+                               ? m.solidus
+                               : r.spec.thermal.sintering_temperature;
+  std::size_t count = 0, sintered = 0, molten = 0;
+  double time = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!simulation::in_region(p.position[i], laser.scan.area)) continue;
+    ++count;
+    sintered += p.peak_temperature[i] >= threshold ? 1 : 0;
+    molten += (p.thermal_state[i] & engine::thermal_state::kMolten) ? 1 : 0;
+    time += p.time_sintering[i];
+  }
+  if (count == 0) return {};
+  const double n = static_cast<double>(count);
+  return {static_cast<double>(sintered) / n, static_cast<double>(molten) / n, time / n};
+}
+
+}  // namespace
+
+const std::vector<ResponseSpec>& response_specs() {
+  static const std::vector<ResponseSpec> specs = {
+      {"peak_mean_temperature", "K", "highest mean temperature of the whole bed over the run"},
+      {"final_mean_temperature", "K", "mean temperature of the whole bed at the end"},
+      {"peak_particle_temperature", "K", "highest temperature any particle reached"},
+      {"temperature_std", "K",
+       "standard deviation of the scanned surface's temperature at the end of the laser stage"},
+      {"temperature_cv", "1", "temperature_std over the scanned surface's mean temperature"},
+      {"hatch_nonuniformity", "K",
+       "half the range of the scanned surface's temperature binned by phase across the hatch"},
+      {"sintered_fraction", "1",
+       "fraction of the scanned region's particles that reached the sintering temperature"},
+      {"molten_fraction", "1", "fraction of the scanned region's particles that reached the liquidus"},
+      {"time_above_sintering", "s",
+       "mean time the scanned region's particles spent at or above the sintering temperature"},
+      {"absorbed_energy", "J", "energy put into the bed by the laser (absorbed or imposed)"},
+      {"energy_density", "J/m^3", "volumetric energy density P / (v h t)"},
+      {"build_rate", "m^2/s", "area scanned per second, v h"},
+      {"wall_time", "s", "elapsed time of the point's simulation"},
+  };
+  return specs;
+}
+
+const ResponseSpec* find_response(const std::string& name) {
+  for (const ResponseSpec& s : response_specs()) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+double energy_density(double power, double speed, double hatch, double layer) {
+  return power / (speed * hatch * layer);
+}
+
+std::vector<double> compute_responses(const simulation::SimulationResult& r) {
+  double peak_mean = kNaN, peak = kNaN;
+  for (const simulation::TimeSeriesRow& row : r.rows) {
+    peak_mean = std::isnan(peak_mean) ? row.bed.mean : std::max(peak_mean, row.bed.mean);
+  }
+  for (const double t : r.particles.peak_temperature) peak = std::isnan(peak) ? t : std::max(peak, t);
+  const engine::LaserSpec* laser = first_laser(r.spec);
+  const bool lasered = laser != nullptr && r.after_laser.has_value();
+  const RegionHistory history = laser ? region_history(r, *laser) : RegionHistory{};
+  const double std_surface = lasered ? r.after_laser->surface.standard_deviation : kNaN;
+  const double mean_surface = lasered ? r.after_laser->surface.mean : kNaN;
+  return {peak_mean,
+          r.rows.empty() ? kNaN : r.rows.back().bed.mean,
+          peak,
+          std_surface,
+          std_surface / mean_surface,
+          lasered ? r.after_laser->hatch_modulation : kNaN,
+          history.sintered,
+          history.molten,
+          history.time_above,
+          r.ledger.absorbed + r.ledger.imposed,
+          laser ? energy_density(laser->power, laser->scan.speed, laser->scan.hatch,
+                                 r.spec.bed.layer_thickness)
+                : kNaN,
+          laser ? laser->scan.speed * laser->scan.hatch : kNaN,
+          r.wall_seconds};
+}
+
+}  // namespace dmls::campaign

@@ -1,0 +1,32 @@
+#pragma once
+// The responses of a design point: the numbers a campaign compares, fits and optimises.
+//
+// Each response has a name, a unit and a one-line definition (docs/responses.md gives the
+// formulas); they are computed from a finished simulation. The scanned region is the bed under
+// the scan rectangle; uniformity is measured on its surface at the end of the laser stage (the
+// surface the beam sees and the next layer is built on).
+
+#include <string>
+#include <vector>
+
+#include "simulation/run_simulation.hpp"
+
+namespace dmls::campaign {
+
+struct ResponseSpec {
+  std::string name;
+  std::string unit;
+  std::string definition;
+};
+
+/// Every response, in the order of the results table.
+const std::vector<ResponseSpec>& response_specs();
+const ResponseSpec* find_response(const std::string& name);
+
+/// One value per response_specs() entry (NaN where a response does not apply, e.g. no laser).
+std::vector<double> compute_responses(const simulation::SimulationResult& result);
+
+/// The volumetric energy density E = P / (v h t), J/m^3, of the point's laser and layer.
+double energy_density(double power, double speed, double hatch, double layer);
+
+}  // namespace dmls::campaign

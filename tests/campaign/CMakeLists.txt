@@ -1,0 +1,4 @@
+# Tests of study/campaign, through the executable.
+target_sources(dmls_tests PRIVATE
+  test_campaign.cpp
+)

@@ -1,0 +1,253 @@
+// Campaigns run end to end through the executable: the design and its derived columns, bed
+// re-use, failed points, resuming after a killed run, and the agreement of the CSV and HDF5
+// stores. The campaign is tiny (a 0.3 x 0.3 mm bed of 60 um powder) so that a run takes seconds.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "support/executable.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dmls::testing::run_dmls;
+
+std::string tiny_campaign(int samples, const std::string& extra_factor = "",
+                          const std::string& hold = "0.5 ms") {
+  return R"([campaign]
+name = "tiny"
+seed = 3
+
+[material]
+preset = "15-5PH"
+
+[powder]
+diameter = "60 um"
+
+[bed]
+length = "0.36 mm"
+width = "0.3 mm"
+layer_thickness = "0.12 mm"
+
+[laser]
+spot_diameter = "120 um"
+margin = "0.06 mm"
+hatch = "0.06 mm"
+
+[[stage]]
+type = "deposit"
+
+[[stage]]
+type = "recoat"
+
+[[stage]]
+type = "laser"
+
+[[stage]]
+type = "hold"
+duration = ")" + hold + R"("
+
+[design]
+method = "lhs"
+samples = )" + std::to_string(samples) + R"(
+
+[[design.factor]]
+key = "laser.power"
+min = "100 W"
+max = "300 W"
+
+[[design.factor]]
+key = "laser.speed"
+min = "800 mm/s"
+max = "1000 mm/s"
+)" + extra_factor;
+}
+
+/// The rows of a CSV file as cells.
+std::vector<std::vector<std::string>> csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+  return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+}
+
+class Campaign : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = fs::temp_directory_path() / (std::string("dmls_campaign_") + test->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  fs::path write(const std::string& text) const {
+    const fs::path file = folder_ / "tiny.toml";
+    std::ofstream(file) << text;
+    return file;
+  }
+  dmls::testing::Outcome run(const std::string& arguments) const {
+    return run_dmls("--threads 2 " + arguments + " -o " + (folder_ / "out").string(), folder_);
+  }
+  fs::path out() const { return folder_ / "out"; }
+
+  fs::path folder_;
+};
+
+TEST_F(Campaign, RunsEveryPointOnOneSharedBedAndWritesConsistentTables) {
+  const dmls::testing::Outcome result = run(write(tiny_campaign(4)).string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::size_t beds = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out() / "beds")) ++beds;
+  EXPECT_EQ(beds, 1u) << "power and speed do not change the bed";
+  const auto design = csv(out() / "design.csv");
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(design.size(), 5u);
+  ASSERT_EQ(results.size(), 5u);
+  const auto& header = design[0];
+  for (std::size_t i = 1; i < design.size(); ++i) {
+    const double p = std::stod(design[i][column(header, "laser.power")]);
+    const double v = std::stod(design[i][column(header, "laser.speed")]);
+    // E = P / (v h t) with h = 0.06 mm and t = 0.12 mm.
+    EXPECT_NEAR(std::stod(design[i][column(header, "energy_density")]), p / (v * 0.06e-3 * 0.12e-3),
+                1e-6 * p / (v * 0.06e-3 * 0.12e-3));
+    EXPECT_EQ(results[i][column(results[0], "status")], "done");
+    EXPECT_EQ(results[i][column(results[0], "laser.power")], design[i][column(header, "laser.power")]);
+    const double peak = std::stod(results[i][column(results[0], "peak_mean_temperature")]);
+    EXPECT_GT(peak, 294.16);
+  }
+  EXPECT_TRUE(fs::exists(out() / "campaign.h5"));
+  const std::string h5 = (out() / "campaign.h5").string();
+  const std::string listing = (folder_ / "h5.txt").string();
+  ASSERT_EQ(std::system(("h5dump -m %.17g -d /points/000002/responses/peak_mean_temperature " + h5 + " > " +
+                         listing)
+                            .c_str()),
+            0);
+  // h5dump shows the stored value; it must be the one in results.csv.
+  const std::string text = dmls::testing::slurp(listing);
+  const std::size_t at = text.find("(0): ");
+  ASSERT_NE(at, std::string::npos) << text;
+  const double stored = std::stod(results[2][column(results[0], "peak_mean_temperature")]);
+  EXPECT_NEAR(std::stod(text.substr(at + 5)), stored, 1e-9 * stored);
+}
+
+TEST_F(Campaign, FailedPointsAreRecordedAndTheCampaignGoesOn) {
+  // A spot wider than the 0.3 mm bed is refused by the process: those points fail.
+  const std::string spot = R"(
+[[design.factor]]
+key = "laser.spot_diameter"
+min = "100 um"
+max = "500 um"
+)";
+  const dmls::testing::Outcome result = run(write(tiny_campaign(6, spot)).string());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  const auto results = csv(out() / "results.csv");
+  int failed = 0, done = 0;
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    const double spot_diameter = std::stod(results[i][column(results[0], "laser.spot_diameter")]);
+    const std::string& status = results[i][column(results[0], "status")];
+    EXPECT_EQ(status, spot_diameter > 0.3e-3 ? "failed" : "done") << spot_diameter;
+    failed += status == "failed";
+    done += status == "done";
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_GT(done, 0);
+  EXPECT_NE(result.err.find("failed"), std::string::npos);
+}
+
+TEST_F(Campaign, ResumesAfterAKilledRunWithoutRedoingFinishedPoints) {
+  const fs::path file = write(tiny_campaign(10, "", "20 ms"));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string output = (out()).string();
+    execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
+          output.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once a few points have finished, while others run.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  std::size_t finished = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    finished = 0;
+    if (fs::exists(out() / "points")) {
+      for (const auto& entry : fs::directory_iterator(out() / "points")) {
+        finished += fs::exists(entry.path() / "result.json");
+      }
+    }
+    if (finished >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_GE(finished, 3u) << "the campaign did not get far enough to be killed mid-way";
+  std::map<std::string, fs::file_time_type> before;
+  for (const auto& entry : fs::directory_iterator(out() / "points")) {
+    if (fs::exists(entry.path() / "result.json")) {
+      before[entry.path().filename()] = fs::last_write_time(entry.path() / "result.json");
+    }
+  }
+  ASSERT_LT(before.size(), 10u) << "every point finished before the kill";
+  const dmls::testing::Outcome resumed = run(file.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  for (const auto& [name, time] : before) {
+    EXPECT_EQ(fs::last_write_time(out() / "points" / name / "result.json"), time)
+        << name << " was recomputed";
+  }
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(results.size(), 11u);
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    EXPECT_EQ(results[i][column(results[0], "status")], "done");
+  }
+  EXPECT_NE(resumed.err.find(std::to_string(before.size()) + " finished before"), std::string::npos)
+      << resumed.err;
+}
+
+TEST_F(Campaign, RefusesADirectoryOfAnotherCampaignOrChangedInputs) {
+  ASSERT_EQ(run(write(tiny_campaign(2)).string()).exit_code, 0);
+  std::string changed = tiny_campaign(2);
+  changed.replace(changed.find("hatch = \"0.06 mm\""), 17, "hatch = \"0.07 mm\"");
+  const dmls::testing::Outcome refused = run(write(changed).string());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--restart"), std::string::npos) << refused.err;
+  EXPECT_EQ(run(write(changed).string() + " --restart").exit_code, 0);
+}
+
+TEST_F(Campaign, MoreSamplesKeepTheFinishedPoints) {
+  ASSERT_EQ(run(write(tiny_campaign(3)).string()).exit_code, 0);
+  const auto first = csv(out() / "results.csv");
+  const dmls::testing::Outcome extended = run(write(tiny_campaign(5)).string());
+  ASSERT_EQ(extended.exit_code, 0) << extended.err;
+  const auto second = csv(out() / "results.csv");
+  ASSERT_EQ(second.size(), 6u);
+  for (std::size_t i = 1; i < first.size(); ++i) EXPECT_EQ(first[i], second[i]);
+  EXPECT_NE(extended.err.find("3 finished before"), std::string::npos) << extended.err;
+}
+
+TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
+  const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
+  EXPECT_EQ(dry.exit_code, 0) << dry.err;
+  EXPECT_NE(dry.out.find("4 points"), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("1 distinct bed"), std::string::npos) << dry.out;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+}  // namespace

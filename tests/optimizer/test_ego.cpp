@@ -1,0 +1,86 @@
+// Tests of efficient global optimisation (optimizer/ego.hpp) on the Branin and Forrester
+// functions, whose minima are known.
+
+#include <gtest/gtest.h>
+
+#include "optimizer/ego.hpp"
+#include "optimizer/kriging_fit.hpp"
+#include "optimizer/latin_hypercube.hpp"
+#include "optimizer/polynomial_surface.hpp"
+#include "test_functions.hpp"
+
+namespace {
+
+using namespace dmls::optimizer;
+namespace t = dmls::optimizer::testing;
+
+// 10 LHS points and 8 rounds of 3: 34 evaluations of Branin.
+TEST(Ego, FindsTheBraninMinimum) {
+  const FactorSpace space = t::branin_space();
+  const Eigen::MatrixXd initial = space.cube().from_cube(latin_hypercube(10, 2, 1));
+  const EgoResult result = minimise_by_ego(t::branin, space, initial, 8, 3);
+  EXPECT_NEAR(result.best_value, t::branin_minimum, 1e-2);
+  EXPECT_LE(result.data.size(), 34);
+}
+
+// 5 LHS points and 7 rounds of 2: 19 evaluations of Forrester.
+TEST(Ego, ConstantLiarFindsTheForresterMinimum) {
+  const FactorSpace space = t::forrester_space();
+  EgoOptions options;
+  options.strategy = BatchStrategy::constant_liar;
+  const Eigen::MatrixXd initial = space.cube().from_cube(latin_hypercube(5, 1, 2));
+  const EgoResult result = minimise_by_ego(t::forrester, space, initial, 7, 2, options);
+  EXPECT_NEAR(result.best_value, -6.02074, 1e-3);
+  EXPECT_NEAR(result.best_point(0), 0.75725, 1e-3);
+  EXPECT_LE(result.data.size(), 19);
+}
+
+TEST(Ego, BatchPointsAreDistinctAndInside) {
+  const FactorSpace space = t::branin_space();
+  const TrainingData data = t::lhs_data(t::branin, space, 12, 3);
+  const SurrogateFactory fit = [](const TrainingData& d) -> std::unique_ptr<Surrogate> {
+    return fit_kriging(d);
+  };
+  for (const BatchStrategy strategy :
+       {BatchStrategy::kriging_believer, BatchStrategy::constant_liar}) {
+    const Batch batch =
+        propose_batch(data, fit, {SearchSpace::whole(space), Sense::minimise, 4, strategy});
+    ASSERT_EQ(batch.points.rows(), 4);
+    const Eigen::MatrixXd cube = space.cube().to_cube(batch.points);
+    EXPECT_GE(cube.minCoeff(), 0.0);
+    EXPECT_LE(cube.maxCoeff(), 1.0);
+    for (Eigen::Index i = 0; i < 4; ++i) {
+      EXPECT_GT(batch.acquisition(i), 0.0);
+      for (Eigen::Index j = 0; j < i; ++j) {
+        EXPECT_GT((cube.row(i) - cube.row(j)).norm(), 1e-3) << i << ", " << j;
+      }
+    }
+  }
+}
+
+// Minimise x on [0, 1] subject to g(x) = x >= 0.6, g modelled exactly by a linear surface: every
+// proposal is feasible, and the first lies on the constraint.
+TEST(Ego, FeasibilityKeepsProposalsFeasible) {
+  const FactorSpace space({{"x", {0.0, 1.0, false}}});
+  const auto identity = [](const Eigen::VectorXd& p) { return p(0); };
+  const auto objective = [](const Eigen::VectorXd& p) { return p(0) + 0.1 * std::sin(9.0 * p(0)); };
+  const TrainingData data = t::lhs_data(objective, space, 6, 5);
+  const auto g = std::make_shared<PolynomialSurface>(
+      TrainingData(space, data.x(), t::evaluate(identity, data.x())), PolynomialDegree::linear);
+  BatchRequest request{SearchSpace::whole(space), Sense::minimise, 2};
+  request.constraints.push_back({"g", g, Relation::at_least, 0.6});
+  const Batch batch = propose_batch(
+      data, [](const TrainingData& d) -> std::unique_ptr<Surrogate> { return fit_kriging(d); },
+      request);
+  for (Eigen::Index i = 0; i < batch.points.rows(); ++i) EXPECT_GE(batch.points(i, 0), 0.6 - 1e-9);
+}
+
+TEST(Ego, BadArgumentsThrow) {
+  const FactorSpace space = t::forrester_space();
+  EXPECT_THROW(minimise_by_ego(t::forrester, space, Eigen::MatrixXd::Zero(5, 2), 1, 1),
+               std::invalid_argument);
+  EXPECT_THROW(minimise_by_ego(t::forrester, space, Eigen::MatrixXd::Zero(5, 1), 1, 0),
+               std::invalid_argument);
+}
+
+}  // namespace
