@@ -28,8 +28,6 @@ add_dependencies(dmls_tests dmls-study)
 gtest_discover_tests(dmls_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Validation cases at reduced size: physics against theory (CTest label `validation`).
-add_executable(dmls_validation_tests validation/test_mechanics_validation.cpp)
-target_sources(dmls_validation_tests PRIVATE validation/test_thermal_validation.cpp
-                                             validation/test_process_validation.cpp)
+add_executable(dmls_validation_tests validation/test_validation_cases.cpp)
 target_link_libraries(dmls_validation_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
 gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation)

@@ -1,5 +1,6 @@
-// The mechanics validation cases at reduced size: every row within its tolerance. These are the
-// cases `dmls-study validate` runs; the full-size results are recorded in docs/validation.md.
+// The validation cases at reduced size: every row within its tolerance. These are the cases
+// `dmls-study validate` runs; the full-size results are recorded in docs/validation.md. (beverloo
+// is left out: it does not pass yet, see docs/validation.md.)
 
 #include <gtest/gtest.h>
 
@@ -11,9 +12,9 @@
 namespace dmls::validation {
 namespace {
 
-class MechanicsValidation : public ::testing::TestWithParam<std::string> {};
+class Validation : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(MechanicsValidation, EveryRowWithinTolerance) {
+TEST_P(Validation, EveryRowWithinTolerance) {
   const ValidationCase* c = find_validation_case(GetParam());
   ASSERT_NE(c, nullptr) << GetParam();
   const ValidationReport report = c->run(Size::reduced);
@@ -21,9 +22,12 @@ TEST_P(MechanicsValidation, EveryRowWithinTolerance) {
   EXPECT_TRUE(report.passed()) << format_report(report);
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, MechanicsValidation,
+INSTANTIATE_TEST_SUITE_P(Cases, Validation,
                          ::testing::Values("restitution", "contact-duration", "oblique-impact",
-                                           "energy-conservation", "packing", "repose"),
+                                           "energy-conservation", "packing", "repose",
+                                           "sphere-pair-conduction", "slab-conduction",
+                                           "energy-balance", "rosenthal", "paper-power",
+                                           "paper-speed", "paper-hatch"),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
