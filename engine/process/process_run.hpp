@@ -114,6 +114,7 @@ class ProcessRun {
   void begin_sampling(std::string_view type, double expected_duration);
   /// Samples and snapshots that are due at the current time.
   void observe(std::string_view type);
+  bool observation_due() const { return time_ >= next_sample_ || time_ >= next_snapshot_; }
   void end_stage(std::string_view type, StageReport& report);
 
   ProcessSpec spec_;

@@ -143,8 +143,11 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
     beam_x_ = now.x;
     beam_y_ = now.y;
     beam_on_ = now.on;
-    ledger_ = before;
-    ledger_ += bed.solver.ledger(particles_);
+    // Measuring the stored energy sums every particle's enthalpy: only when someone looks.
+    if (observation_due() || n + 1 == steps) {
+      ledger_ = before;
+      ledger_ += bed.solver.ledger(particles_);
+    }
     beam_missed_ += missed;
     missed = 0.0;
     observe(report.type);
@@ -172,8 +175,10 @@ void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
       ++report.steps;
     }
     time_ = start + static_cast<double>(n + 1) * dt;
-    ledger_ = before;
-    ledger_ += bed.solver.ledger(particles_);
+    if (observation_due() || n + 1 == steps) {
+      ledger_ = before;
+      ledger_ += bed.solver.ledger(particles_);
+    }
     observe(report.type);
   }
   report.time_step = step.step;
