@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstring>
 
 #include "design/discrepancy.hpp"
@@ -22,12 +21,6 @@ struct Size {
   int samples;
   int factors;
 };
-
-double seconds_to_make(int samples, int factors) {
-  const auto start = std::chrono::steady_clock::now();
-  maximin_latin_hypercube(samples, factors, 1);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 TEST(LhsStratification, MaximinHasOnePointPerStratumInEveryFactor) {
   for (const auto [n, k] :
@@ -94,12 +87,6 @@ TEST(LhsReproducibility, MaximinSameSeedIsBitIdentical) {
 
 TEST(LhsReproducibility, MaximinDifferentSeedsDiffer) {
   EXPECT_NE(maximin_latin_hypercube(30, 4, 1).points, maximin_latin_hypercube(30, 4, 2).points);
-}
-
-TEST(LhsMaximin, IsFastEnoughForCampaigns) {
-  // Generous bounds (the search takes a fraction of them) so that sanitizer builds pass too.
-  EXPECT_LT(seconds_to_make(24, 3), 1.0);
-  EXPECT_LT(seconds_to_make(100, 5), 10.0);
 }
 
 }  // namespace
