@@ -19,9 +19,9 @@ namespace dmls::validation {
 
 namespace {
 
-constexpr double kHot = 400.0;   // K
-constexpr double kCold = 300.0;  // K
-constexpr double kOverlap = 0.1e-6;
+constexpr double kHot = 400.0;        // K
+constexpr double kCold = 300.0;       // K
+constexpr double kOverlap = 0.1e-6;   // m, of the two spheres at their contact
 constexpr double kRelaxedTime = 3.0;  // run length in units of tau
 
 /// 15-5 PH with its true modulus for the mechanics too, so the area correction is exactly 1.
