@@ -26,8 +26,12 @@ if(DMLS_NATIVE)
   target_compile_options(dmls_native INTERFACE -march=native)
 endif()
 if(DMLS_SANITIZE)
+  # At -O1 whatever the build type: -O0 makes the sanitized tests ten times slower, -O3 doubles
+  # the sanitized compile. GCC 12 then reports maybe-uninitialized falsely inside std::regex and
+  # std::function, so that warning is off in sanitized builds only.
   target_compile_options(dmls_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                 -fno-sanitize-recover=undefined)
+                                                 -fno-sanitize-recover=undefined -O1 -g1
+                                                 -Wno-maybe-uninitialized)
   target_link_options(dmls_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

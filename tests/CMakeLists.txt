@@ -1,14 +1,27 @@
 include(GoogleTest)
 
-# Unit, property and validation tests of every library, and of the command line.
+# Unit and property tests of the engine alone: their own binary, so that CI can build and run
+# them under the sanitizers without the rest (CTest label `engine`).
+add_executable(dmls_engine_tests
+  engine/test_contact_time_scales.cpp
+  engine/test_dem_system.cpp
+  engine/test_coupled_conduction.cpp
+)
+add_subdirectory(walls)
+add_subdirectory(insertion)
+add_subdirectory(laser)
+add_subdirectory(thermal)
+add_subdirectory(process)
+target_link_libraries(dmls_engine_tests PRIVATE dmls_engine dmls_warnings GTest::gtest_main)
+target_compile_definitions(dmls_engine_tests PRIVATE DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+
+# Unit and property tests of the other libraries, and of the command line.
 add_executable(dmls_tests
   config/test_units.cpp
   config/test_schema.cpp
   config/test_loader.cpp
   config/test_input_reference.cpp
-  engine/test_contact_time_scales.cpp
-  engine/test_dem_system.cpp
-  engine/test_coupled_conduction.cpp
   reports/test_csv_reader.cpp
   reports/test_csv_table.cpp
   reports/test_encodings.cpp
@@ -17,11 +30,6 @@ add_executable(dmls_tests
   reports/test_vtk_polydata.cpp
   cli/test_command_line.cpp
 )
-add_subdirectory(walls)
-add_subdirectory(insertion)
-add_subdirectory(laser)
-add_subdirectory(thermal)
-add_subdirectory(process)
 add_subdirectory(optimizer)
 add_subdirectory(design)
 add_subdirectory(campaign)
@@ -61,4 +69,7 @@ target_compile_definitions(dmls_report_tests PRIVATE
   DMLS_TEST_XMLLINT="${DMLS_XMLLINT_PROGRAM}"
   DMLS_TEST_VERSION="${PROJECT_VERSION}")
 add_dependencies(dmls_report_tests dmls-study)
-gtest_discover_tests(dmls_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+# One CTest test for the whole binary: its tests share one campaign run (SetUpTestSuite), which
+# CTest would otherwise repeat in a process per test.
+add_test(NAME ReportOfACampaign COMMAND dmls_report_tests)
+set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration)

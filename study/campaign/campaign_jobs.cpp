@@ -36,7 +36,8 @@ simulation::BedStart make_job_bed(const config::Config& point, const fs::path& d
 
 PointRecord run_job_point(const config::Config& point, const Job& job, const fs::path& directory,
                           const simulation::BedStart& bed,
-                          const simulation::ProgressLine& progress) {
+                          const simulation::ProgressLine& progress,
+                          const simulation::StageStarting& starting) {
   const auto start = std::chrono::steady_clock::now();
   PointRecord r;
   r.id = job.id;
@@ -44,7 +45,7 @@ PointRecord run_job_point(const config::Config& point, const Job& job, const fs:
   try {
     fs::remove_all(directory);
     const simulation::SimulationResult result =
-        simulation::run_simulation(point, directory, progress, bed);
+        simulation::run_simulation(point, directory, progress, bed, starting);
     r.responses = compute_responses(result);
     r.ok = true;
   } catch (const std::exception& e) {

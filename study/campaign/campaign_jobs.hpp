@@ -29,6 +29,7 @@ simulation::BedStart make_job_bed(const config::Config& point,
 /// left is discarded). A simulation that fails gives a failed record with its message.
 PointRecord run_job_point(const config::Config& point, const Job& job,
                           const std::filesystem::path& directory, const simulation::BedStart& bed,
-                          const simulation::ProgressLine& progress);
+                          const simulation::ProgressLine& progress,
+                          const simulation::StageStarting& starting = {});
 
 }  // namespace dmls::campaign

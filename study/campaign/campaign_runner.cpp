@@ -206,16 +206,23 @@ class Run {
     for (const int id : pending) jobs.push_back(job(id));
     const auto start = Clock::now();
     std::size_t seen = 0;
-    executor_.run_points(store_, jobs, [&](std::vector<PointRecord> batch) {
+    running_.clear();
+    const auto finished = [&](std::vector<PointRecord> batch) {
       for (PointRecord& r : batch) {
+        running_.erase(r.id);
         store_.record(r);
         report_point(r);
         records_[r.id] = std::move(r);
       }
       seen += batch.size();
       store_.write_tables(plan_, config_, records_);
-      show_progress(seen, jobs.size(), start);
-    });
+      show_progress(seen, jobs.size(), start, true);
+    };
+    const auto running = [&](const std::map<int, std::string>& stages) {
+      running_ = stages;
+      show_progress(seen, jobs.size(), start, false);
+    };
+    executor_.run_points(store_, jobs, finished, running);
     if (options_.terminal) std::cerr << '\n';
   }
 
@@ -228,7 +235,11 @@ class Run {
     }
   }
 
-  void show_progress(std::size_t seen, std::size_t expected, Clock::time_point start) {
+  /// The progress line: on a terminal redrawn at every call, otherwise logged when points
+  /// finished (`finished_now`).
+  void show_progress(std::size_t seen, std::size_t expected, Clock::time_point start,
+                     bool finished_now) {
+    if (!options_.terminal && !finished_now) return;
     int finished = 0, failed = 0;
     for (const int id : chosen_points()) {
       if (!records_.count(id)) continue;
@@ -236,11 +247,24 @@ class Run {
       failed += records_.at(id).ok ? 0 : 1;
     }
     const double elapsed = seconds_since(start);
-    const double eta = elapsed / static_cast<double>(seen) * static_cast<double>(expected - seen);
-    const std::string line = fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {:.0f} s",
-                                         finished, outcome_.points, failed, elapsed, eta);
+    const std::string eta =
+        seen == 0 ? std::string("?")
+                  : fmt::format("{:.0f}", elapsed / static_cast<double>(seen) *
+                                              static_cast<double>(expected - seen));
+    std::string line = fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s",
+                                   finished, outcome_.points, failed, elapsed, eta);
+    constexpr std::size_t kShown = 4;  // more would not fit a terminal's line
+    std::size_t shown = 0;
+    for (const auto& [id, stage] : running_) {
+      if (shown++ == kShown) {
+        line += fmt::format("  | +{} more", running_.size() - kShown);
+        break;
+      }
+      line += fmt::format("  | point {}: {}", id, stage);
+    }
     if (options_.terminal) {
-      std::cerr << '\r' << line << "   " << std::flush;
+      // \x1b[K clears what a longer previous line left.
+      std::cerr << '\r' << line << "\x1b[K" << std::flush;
     } else {
       spdlog::info("{}", line);
     }
@@ -254,6 +278,7 @@ class Run {
   CampaignStore store_;
   AnalysisSettings analysis_;
   std::map<int, PointRecord> records_;
+  std::map<int, std::string> running_;  ///< the running points' stages
   CampaignOutcome outcome_;
 };
 

@@ -1,6 +1,7 @@
 #include "isolated_job.hpp"
 
 #include <fmt/format.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "campaign/campaign_jobs.hpp"
 
@@ -19,6 +21,21 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kResultFile = "result.cbor";
+constexpr const char* kActivityFile = "activity";
+
+/// Replaces the scratch's activity file whole (written aside, then renamed over it), so the
+/// parent never reads half a line.
+void write_activity(const fs::path& scratch, const std::string& activity) {
+  const fs::path aside = scratch / (std::string(kActivityFile) + ".new");
+  std::ofstream(aside) << activity;
+  std::error_code ignored;
+  fs::rename(aside, scratch / kActivityFile, ignored);
+}
+
+std::string read_activity(const fs::path& scratch) {
+  std::ifstream in(scratch / kActivityFile);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 fs::path make_scratch() {
   std::string pattern = (fs::temp_directory_path() / "dmls-job-XXXXXX").string();
@@ -36,12 +53,16 @@ std::vector<std::uint8_t> read_bytes(const fs::path& file) {
 
 /// The child: runs the work, writes its result, and leaves without running the parent's exit
 /// handlers (MPI's among them).
-[[noreturn]] void run_child(const IsolatedWork& work, const fs::path& scratch) {
+[[noreturn]] void run_child(const IsolatedWork& work, const fs::path& scratch, pid_t parent) {
+  // A job outliving its rank would work for nobody: it dies with the parent (Linux).
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(4);
   int code = 0;
   try {
     json result;
     try {
-      result = work(scratch / "files");
+      result = work(scratch / "files",
+                    [&scratch](const std::string& activity) { write_activity(scratch, activity); });
     } catch (const std::exception& e) {
       result = {{"error", describe_error(e)}};
     }
@@ -83,20 +104,41 @@ IsolatedOutcome collect(const fs::path& scratch, int status) {
   return outcome;
 }
 
+/// Waits for `child` to end and returns its status, calling `waiting` at its interval meanwhile.
+int wait_for(pid_t child, const fs::path& scratch, const WhileWaiting& waiting) {
+  // Polling keeps the parent single-threaded (MPI is initialised without thread support); the
+  // poll period bounds the delay a finished job waits to be collected.
+  constexpr auto kPoll = std::chrono::milliseconds(10);
+  auto next_call = std::chrono::steady_clock::now() + waiting.interval;
+  int status = 0;
+  for (;;) {
+    const pid_t ended = waitpid(child, &status, waiting.call ? WNOHANG : 0);
+    if (ended == child) return status;
+    if (ended < 0 && errno != EINTR) {
+      throw std::runtime_error(fmt::format("cannot wait for a job process: {}", std::strerror(errno)));
+    }
+    if (ended == 0) {
+      std::this_thread::sleep_for(kPoll);
+      if (std::chrono::steady_clock::now() >= next_call) {
+        waiting.call(read_activity(scratch));
+        next_call = std::chrono::steady_clock::now() + waiting.interval;
+      }
+    }
+  }
+}
+
 }  // namespace
 
-IsolatedOutcome run_isolated(const IsolatedWork& work) {
+IsolatedOutcome run_isolated(const IsolatedWork& work, const WhileWaiting& waiting) {
   const fs::path scratch = make_scratch();
+  const pid_t parent = getpid();
   const pid_t child = fork();
   if (child < 0) {
     fs::remove_all(scratch);
     throw std::runtime_error(fmt::format("cannot fork a job process: {}", std::strerror(errno)));
   }
-  if (child == 0) run_child(work, scratch);
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
-  IsolatedOutcome outcome = collect(scratch, status);
+  if (child == 0) run_child(work, scratch, parent);
+  IsolatedOutcome outcome = collect(scratch, wait_for(child, scratch, waiting));
   fs::remove_all(scratch);
   return outcome;
 }

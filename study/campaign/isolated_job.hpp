@@ -7,6 +7,7 @@
 // directory of its own under the node's temporary directory, writes its result there and leaves
 // with _exit, never touching MPI. The parent then reads the result and the files the job wrote.
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -22,11 +23,22 @@ struct IsolatedOutcome {
   nlohmann::json files = nlohmann::json::array();  ///< [{"path": relative, "bytes": binary}]
 };
 
+/// Tells the parent what the job is doing now (e.g. its stage); the latest word counts.
+using JobActivity = std::function<void(const std::string&)>;
+
 /// The work of a job: writes its files under `files` and returns its result. An exception it
 /// throws becomes a result {"error": message}.
-using IsolatedWork = std::function<nlohmann::json(const std::filesystem::path& files)>;
+using IsolatedWork =
+    std::function<nlohmann::json(const std::filesystem::path& files, const JobActivity& activity)>;
+
+/// Called by the parent about every `interval` while the child works (an MPI worker's
+/// heartbeat), with the child's latest activity (empty before the first).
+struct WhileWaiting {
+  std::chrono::milliseconds interval{1000};
+  std::function<void(const std::string& activity)> call;
+};
 
 /// Runs `work` in a child process and collects what it left; the scratch directory is removed.
-IsolatedOutcome run_isolated(const IsolatedWork& work);
+IsolatedOutcome run_isolated(const IsolatedWork& work, const WhileWaiting& waiting = {});
 
 }  // namespace dmls::campaign

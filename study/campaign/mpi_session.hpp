@@ -12,6 +12,8 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 
   int rank() const { return rank_; }
+  /// Ends every rank of the job at once, with `code` as the job's exit status.
+  [[noreturn]] void abort(int code) const;
   int size() const { return size_; }
 
  private:

@@ -17,7 +17,8 @@ namespace {
 
 /// A job's work in its child process: a bed (saved as the store saves one) or a point.
 json run_job(const config::Config& campaign, const fs::path& store_directory, int threads,
-             const std::string& kind, const Job& job, const fs::path& files) {
+             const std::string& kind, const Job& job, const fs::path& files,
+             const JobActivity& activity) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> log;
   const auto progress = [&log](const std::string& line) { log.push_back(line); };
@@ -32,7 +33,7 @@ json run_job(const config::Config& campaign, const fs::path& store_directory, in
         load_bed_files(bed_directory_in(store_directory, job.bed));
     if (!bed) throw std::runtime_error("bed " + job.bed + " is not in the store");
     omp_set_num_threads(threads);
-    result["record"] = record_json(run_job_point(point, job, files, *bed, progress));
+    result["record"] = record_json(run_job_point(point, job, files, *bed, progress, activity));
   }
   result["log"] = log;
   result["seconds"] =
@@ -49,9 +50,14 @@ void serve_campaign_jobs(const config::Config& campaign, const fs::path& store_d
     const json& body = message.body;
     const Job job{body.at("id"), body.at("factors"), body.at("bed")};
     const std::string kind = body.at("kind");
-    IsolatedOutcome outcome = run_isolated([&](const fs::path& files) {
-      return run_job(campaign, store_directory, threads, kind, job, files);
-    });
+    const WhileWaiting heartbeat{kHeartbeatInterval, [](const std::string& activity) {
+                                   mpi::send({{"activity", activity}}, 0, mpi::kHeartbeat);
+                                 }};
+    IsolatedOutcome outcome = run_isolated(
+        [&](const fs::path& files, const JobActivity& activity) {
+          return run_job(campaign, store_directory, threads, kind, job, files, activity);
+        },
+        heartbeat);
     mpi::send({{"lost", outcome.lost},
                {"reason", outcome.reason},
                {"result", std::move(outcome.result)},

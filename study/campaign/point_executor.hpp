@@ -8,6 +8,7 @@
 // (ThreadedExecutor) or on MPI ranks (MpiExecutor).
 
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +28,11 @@ struct Job {
 /// called run_points; the runner rewrites its tables once per call.
 using PointsFinished = std::function<void(std::vector<PointRecord>)>;
 
+/// Called about once a second while points run, on the thread that called run_points, with
+/// what each running point is doing (point id -> its stage, e.g. "laser, layer 1"), for the
+/// progress display.
+using PointsRunning = std::function<void(const std::map<int, std::string>&)>;
+
 /// Runs beds and points for the runner. A class running simulations somewhere derives from it.
 class PointExecutor {
  public:
@@ -36,9 +42,10 @@ class PointExecutor {
   virtual void make_beds(const CampaignStore& store, const std::vector<Job>& beds) = 0;
 
   /// Runs every point of `points` on its bed (already in the store) into its point directory and
-  /// passes its record to `finished`; does not write the records itself.
+  /// passes its record to `finished`; does not write the records itself. Tells `running` what
+  /// the running points do.
   virtual void run_points(const CampaignStore& store, const std::vector<Job>& points,
-                          const PointsFinished& finished) = 0;
+                          const PointsFinished& finished, const PointsRunning& running) = 0;
 };
 
 }  // namespace dmls::campaign

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -41,7 +42,7 @@ void ThreadedExecutor::load_beds(const CampaignStore& store, const std::vector<J
 }
 
 void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<Job>& points,
-                                  const PointsFinished& finished) {
+                                  const PointsFinished& finished, const PointsRunning& running) {
   if (points.empty()) return;
   load_beds(store, points);
   const int workers = std::max(1, std::min(threads_, static_cast<int>(points.size())));
@@ -51,6 +52,7 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
   std::mutex mutex;
   std::condition_variable ready;
   std::vector<PointRecord> done;
+  std::map<int, std::string> stages;  ///< of the running points
   std::atomic<std::size_t> next{0};
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
@@ -58,10 +60,16 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
       omp_set_num_threads(threads_each);
       for (std::size_t k = next++; k < points.size(); k = next++) {
         const Job& job = points[k];
+        const auto starting = [&, id = job.id](const std::string& stage) {
+          std::lock_guard lock(mutex);
+          stages[id] = stage;
+        };
         PointRecord r = run_job_point(
             job_config(campaign_, job), job, store.point_directory(job.id), beds_.at(job.bed),
-            [id = job.id](const std::string& line) { spdlog::debug("point {}: {}", id, line); });
+            [id = job.id](const std::string& line) { spdlog::debug("point {}: {}", id, line); },
+            starting);
         std::lock_guard lock(mutex);
+        stages.erase(job.id);
         done.push_back(std::move(r));
         ready.notify_one();
       }
@@ -70,10 +78,16 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
   // The caller's thread hands the finished points on, so the runner writes from one thread.
   for (std::size_t seen = 0; seen < points.size();) {
     std::vector<PointRecord> batch;
+    std::map<int, std::string> now_running;
     {
       std::unique_lock lock(mutex);
-      ready.wait(lock, [&] { return !done.empty(); });
+      ready.wait_for(lock, std::chrono::seconds(1), [&] { return !done.empty(); });
       batch.swap(done);
+      now_running = stages;
+    }
+    if (batch.empty()) {
+      running(now_running);
+      continue;
     }
     seen += batch.size();
     finished(std::move(batch));

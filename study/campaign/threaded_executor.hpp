@@ -19,7 +19,7 @@ class ThreadedExecutor : public PointExecutor {
 
   void make_beds(const CampaignStore& store, const std::vector<Job>& beds) override;
   void run_points(const CampaignStore& store, const std::vector<Job>& points,
-                  const PointsFinished& finished) override;
+                  const PointsFinished& finished, const PointsRunning& running) override;
 
  private:
   /// Loads the stored beds of `points` that are not in memory yet.

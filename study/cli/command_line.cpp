@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,7 @@ struct Arguments {
   std::string points;                    ///< `--points 1-12`: a slice of the design
   std::vector<std::string> partials;     ///< `merge DIR [PARTIAL...]`
   int points_per_task = 4;               ///< `slurm --points-per-task`
+  int rank_timeout = 60;                 ///< seconds a rank running a job may stay silent
   bool list_validations = false;
   bool full_validation = false;
   bool dry_run = false;
@@ -189,18 +191,28 @@ int run_and_report(const config::Config& config, const campaign::RunOptions& opt
 }
 
 /// Under mpirun: rank 0 runs the campaign on the other ranks, which serve its jobs.
-int campaign_over_mpi(const config::Config& config, const campaign::RunOptions& options) {
+int campaign_over_mpi(const config::Config& config, const campaign::RunOptions& options,
+                      int rank_timeout) {
 #if DMLS_WITH_MPI
   const campaign::MpiSession session;
   if (session.rank() > 0) {
     campaign::serve_campaign_jobs(config, options.directory, options.threads);
     return kSuccess;
   }
-  campaign::MpiExecutor executor(session.size());
-  return run_and_report(config, options, executor);
+  campaign::MpiExecutor executor(session.size(), std::chrono::seconds(rank_timeout));
+  const int code = run_and_report(config, options, executor);
+  if (!executor.lost_ranks().empty()) {
+    // MPI_Finalize would wait for the lost ranks; the store is complete, so end the job here.
+    spdlog::warn("{} worker rank(s) were lost; ending the MPI job with MPI_Abort({})",
+                 executor.lost_ranks().size(), code);
+    spdlog::apply_all([](const std::shared_ptr<spdlog::logger>& logger) { logger->flush(); });
+    session.abort(code);
+  }
+  return code;
 #else
   (void)config;
   (void)options;
+  (void)rank_timeout;
   spdlog::error(
       "this dmls-study was built without MPI, so every rank would run the whole campaign; "
       "install OpenMPI (scripts/install-deps.sh) and rebuild, or run it without mpirun");
@@ -233,7 +245,7 @@ int campaign_command(const Arguments& args) {
     }
     options.directory = options.directory / "partials" / options.points->directory_name();
   }
-  if (campaign::mpi_launch_size() > 1) return campaign_over_mpi(*config, options);
+  if (campaign::mpi_launch_size() > 1) return campaign_over_mpi(*config, options, args.rank_timeout);
   campaign::ThreadedExecutor executor(*config, options.threads);
   return run_and_report(*config, options, executor);
 }
@@ -399,6 +411,10 @@ int run(int argc, char** argv) {
   app.add_option("--points", args.points,
                  "run only these design points (ids as in results.csv: 1-12,20) into "
                  "DIR/partials/<points>/, for `dmls-study merge DIR`");
+  app.add_option("--rank-timeout", args.rank_timeout,
+                 "under mpirun: seconds without a heartbeat after which a worker rank running a "
+                 "job is given up and its job re-queued (default 60)")
+      ->check(CLI::Range(3, 86400));
 
   CLI::App* simulate = app.add_subcommand("simulate", "run one simulation");
   simulate->add_option("case", args.input, "simulation input file")->required();

@@ -79,14 +79,18 @@ engine::ProcessRun start_run(ProcessSetup& setup, engine::ProcessObserver& obser
 
 SimulationResult run_simulation(const config::Config& config,
                                 const std::filesystem::path& directory,
-                                const ProgressLine& progress, std::optional<BedStart> bed) {
+                                const ProgressLine& progress, std::optional<BedStart> bed,
+                                const StageStarting& starting) {
   const auto start = std::chrono::steady_clock::now();
   ProcessSetup setup = process_setup(config);
   progress(setup.time_step.message);
   std::filesystem::create_directories(directory);
   Observer observer(directory, setup.spec, progress);
   engine::ProcessRun run = start_run(setup, observer, bed);
-  run.run_all();
+  while (!run.finished()) {
+    if (starting) starting(fmt::format("{}, layer {}", run.next_stage_type(), run.position().layer));
+    run.run_stage();
+  }
   observer.finish();
   SimulationResult result;
   result.spec = setup.spec;

@@ -50,13 +50,16 @@ struct SimulationResult {
 };
 
 using ProgressLine = std::function<void(const std::string&)>;
+/// Told the stage a run begins ("laser, layer 1"), for a display of what is running.
+using StageStarting = std::function<void(const std::string&)>;
 
 /// Runs the simulation the input describes, into `directory` (created). `bed` replaces the
 /// stages before it (a campaign's shared bed). Throws engine::SimulationError when the
 /// simulation blows up, config::InputError for inputs that fail only once run.
 SimulationResult run_simulation(const config::Config& config,
                                 const std::filesystem::path& directory,
-                                const ProgressLine& progress, std::optional<BedStart> bed = {});
+                                const ProgressLine& progress, std::optional<BedStart> bed = {},
+                                const StageStarting& starting = {});
 
 /// Makes only the bed: runs the stages of layer 1 before its first laser or hold stage.
 BedStart make_bed(const config::Config& config, const std::filesystem::path& directory,

@@ -3,5 +3,6 @@
 target_sources(dmls_tests PRIVATE
   test_campaign.cpp
   test_campaign_scaling.cpp
+  test_point_stages.cpp
   test_refinement.cpp
 )

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "campaign/tiny_campaign.hpp"
@@ -112,49 +113,112 @@ TEST_F(CampaignScaling, MpiRanksGiveTheThreadedRunsDesignAndResponses) {
       << "the worker's files reach the store";
 }
 
+/// A process's state letter and parent, from /proc (state 0 when the process is gone).
+struct ProcessState {
+  char state = 0;
+  pid_t parent = -1;
+};
+
+ProcessState state_of(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  const std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t close = text.rfind(')');
+  ProcessState result;
+  if (close == std::string::npos) return result;
+  std::istringstream rest(text.substr(close + 2));
+  rest >> result.state >> result.parent;
+  return result;
+}
+
 /// The pid of a process whose grandparent is `ancestor`: a job process of a worker rank.
 pid_t job_process_of(pid_t ancestor) {
-  const auto parent_of = [](pid_t pid) {
-    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-    const std::size_t close = text.rfind(')');
-    if (close == std::string::npos) return pid_t{-1};
-    std::istringstream rest(text.substr(close + 2));
-    char state = 0;
-    pid_t parent = -1;
-    rest >> state >> parent;
-    return parent;
-  };
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const std::string name = entry.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = std::stoi(name);
-    const pid_t parent = parent_of(pid);
-    if (parent > 0 && parent_of(parent) == ancestor) return pid;
+    const pid_t parent = state_of(pid).parent;
+    if (parent > 0 && state_of(parent).parent == ancestor) return pid;
   }
   return -1;
+}
+
+/// The value of `variable` in the environment of process `pid`, empty when it has none.
+std::string environment_of(pid_t pid, const std::string& variable) {
+  std::ifstream environ("/proc/" + std::to_string(pid) + "/environ");
+  for (std::string entry; std::getline(environ, entry, '\0');) {
+    if (entry.rfind(variable + "=", 0) == 0) return entry.substr(variable.size() + 1);
+  }
+  return "";
+}
+
+/// Starts `command` in a process group of its own; returns its pid.
+pid_t launch(const std::string& command) {
+  const pid_t launcher = fork();
+  if (launcher == 0) {
+    setpgid(0, 0);
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return launcher;
+}
+
+/// The first job process to appear under `launcher` within two minutes, or -1.
+pid_t first_job_process(pid_t launcher) {
+  pid_t job = -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (job < 0 && std::chrono::steady_clock::now() < deadline) {
+    job = job_process_of(launcher);
+    if (job < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return job;
+}
+
+/// Every point of results.csv in `store` is done.
+void expect_every_point_done(const fs::path& store, std::size_t points) {
+  const auto results = csv(store / "results.csv");
+  ASSERT_EQ(results.size(), points + 1);
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    EXPECT_EQ(results[i][column(results[0], "status")], "done") << i;
+  }
+}
+
+TEST_F(CampaignScaling, AKilledWorkerRankIsGivenUpAndTheCampaignFinishes) {
+  if (!kWithMpi) GTEST_SKIP() << "built without MPI";
+  const fs::path file = write("tiny.toml", tiny_campaign(4, "", "20 ms"));
+  const fs::path store = folder_ / "mpi";
+  const pid_t launcher = launch(mpirun(3) + "--enable-recovery " + DMLS_EXECUTABLE +
+                                " --threads 1 --rank-timeout 3 " + file.string() + " -o " +
+                                store.string() + " 2>" + (folder_ / "err.txt").string());
+  ASSERT_GT(launcher, 0);
+  // The rank running the first job (the bed's), not the job's process: the rank itself dies.
+  const pid_t job = first_job_process(launcher);
+  ASSERT_GT(job, 0) << "no job process appeared";
+  const pid_t rank = state_of(job).parent;
+  ASSERT_NE(environment_of(rank, "OMPI_COMM_WORLD_RANK"), "0") << "rank 0 is not a worker";
+  kill(rank, SIGKILL);
+  int status = 0;
+  waitpid(launcher, &status, 0);
+  const std::string err = dmls::testing::slurp(folder_ / "err.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << err;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << err;
+  EXPECT_NE(err.find("sent nothing for 3 s while running a job: given up"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("its rank fell silent; re-queued"), std::string::npos) << err;
+  expect_every_point_done(store, 4);
+  // The job process of the killed rank died with it (gone, or a zombie nobody has reaped yet).
+  const char job_state = state_of(job).state;
+  EXPECT_TRUE(job_state == 0 || job_state == 'Z') << job_state;
 }
 
 TEST_F(CampaignScaling, AKilledJobProcessIsRunAgainAndTheCampaignFinishes) {
   if (!kWithMpi) GTEST_SKIP() << "built without MPI";
   const fs::path file = write("tiny.toml", tiny_campaign(4, "", "20 ms"));
   const fs::path store = folder_ / "mpi";
-  const std::string command = mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() +
-                              " -o " + store.string() + " 2>" + (folder_ / "err.txt").string();
-  const pid_t launcher = fork();
-  ASSERT_GE(launcher, 0);
-  if (launcher == 0) {
-    setpgid(0, 0);
-    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t launcher = launch(mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() +
+                                " -o " + store.string() + " 2>" + (folder_ / "err.txt").string());
+  ASSERT_GT(launcher, 0);
   // Kill the first job process to appear (a bed or a point, on either worker) once.
-  pid_t victim = -1;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-  while (victim < 0 && std::chrono::steady_clock::now() < deadline) {
-    victim = job_process_of(launcher);
-    if (victim < 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  const pid_t victim = first_job_process(launcher);
   ASSERT_GT(victim, 0) << "no job process appeared";
   kill(victim, SIGKILL);
   int status = 0;
@@ -164,11 +228,7 @@ TEST_F(CampaignScaling, AKilledJobProcessIsRunAgainAndTheCampaignFinishes) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << err;
   EXPECT_NE(err.find("killed by signal 9"), std::string::npos) << err;
   EXPECT_NE(err.find("re-queued"), std::string::npos) << err;
-  const auto results = csv(store / "results.csv");
-  ASSERT_EQ(results.size(), 5u);
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    EXPECT_EQ(results[i][column(results[0], "status")], "done") << i;
-  }
+  expect_every_point_done(store, 4);
 }
 
 TEST_F(CampaignScaling, SlurmSlicesAndTheirMergeGiveTheWholeRun) {

@@ -1,5 +1,5 @@
 # Tests of engine/laser.
-target_sources(dmls_tests PRIVATE
+target_sources(dmls_engine_tests PRIVATE
   test_rosenthal.cpp
   test_scan_path.cpp
   test_surface_depth.cpp

@@ -1,4 +1,4 @@
 # Tests of engine/process.
-target_sources(dmls_tests PRIVATE
+target_sources(dmls_engine_tests PRIVATE
   test_process_run.cpp
 )

@@ -48,11 +48,11 @@ min = "50 mm^2/s"
 constexpr int kDesignAndRefinementPoints = 4;
 constexpr int kVerificationPoint = 5;
 
-/// One campaign run shared by the tests (it is the slow part).
+/// One campaign run shared by the tests (it is the slow part; CTest runs the binary as one test).
 class ReportOfACampaign : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // Per process: CTest runs each test in a process of its own, possibly in parallel.
+    // Per process, so that a gtest filter run beside the CTest run does not disturb it.
     root_ = fs::temp_directory_path() / ("dmls_report_integration_" + std::to_string(getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);

@@ -1,5 +1,5 @@
 # Tests of engine/walls.
-target_sources(dmls_tests PRIVATE
+target_sources(dmls_engine_tests PRIVATE
   test_box_wall.cpp
   test_cylinder_wall.cpp
   test_frustum_wall.cpp
