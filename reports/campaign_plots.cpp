@@ -303,20 +303,46 @@ std::string stage_markers(const CampaignFiles& files) {
   return commands;
 }
 
-Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, bool maximize) {
+/// Whether the point of `row` meets every constraint whose response results.csv holds (the
+/// constraints are named "<response> >= limit" or "<response> <= limit").
+bool meets_constraints(const CampaignFiles& files, std::size_t row,
+                       const std::vector<OptimumConstraint>& constraints) {
+  for (const OptimumConstraint& c : constraints) {
+    const std::string response = c.name.substr(0, c.name.find(' '));
+    if (!files.results.has_column(response)) continue;
+    const double value = files.results.number(row, response);
+    if (!(c.relation == "at_most" ? value <= c.limit : value >= c.limit)) return false;
+  }
+  return true;
+}
+
+/// "x >= 50, y <= 3" of the constraints, for a caption.
+std::string constraint_list(const std::vector<OptimumConstraint>& constraints) {
+  std::string list;
+  for (const OptimumConstraint& c : constraints) {
+    list += fmt::format("{}{} {} {:.4g}", list.empty() ? "" : ", ",
+                        c.name.substr(0, c.name.find(' ')), c.relation == "at_most" ? "≤" : "≥",
+                        c.limit);
+  }
+  return list;
+}
+
+Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, bool maximize,
+                            const std::vector<OptimumConstraint>& constraints) {
   const std::string& name = files.responses[objective];
   const double scale = files.response_unit(objective).scale;
-  CsvTable table({"run", "id", "kind", "stage", name, "best_so_far"});
+  CsvTable table({"run", "id", "kind", "stage", name, "feasible", "best_so_far"});
   double best = kNaN;
   long long run = 0;
   for (const std::size_t row : files.done_rows()) {
     const double value = files.results.number(row, name) * scale;
-    if (std::isfinite(value) &&
+    const bool feasible = meets_constraints(files, row, constraints);
+    if (feasible && std::isfinite(value) &&
         (!std::isfinite(best) || (maximize ? value > best : value < best))) {
       best = value;
     }
     table.add_row({++run, static_cast<long long>(files.results.number(row, "id")), files.kind(row),
-                   stage_of(files, row), value, best});
+                   stage_of(files, row), value, static_cast<long long>(feasible), best});
   }
   Plot plot;
   plot.name = "objective_history";
@@ -324,8 +350,14 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
   plot.caption = fmt::format(
       "The objective {} ({}) of each finished point in the order of the store: the design "
       "points, then the points each refinement round added, then the verification run (named "
-      "above the plot), and the best value so far.{}",
-      name, maximize ? "maximised" : "minimised", kKindLegend);
+      "above the plot), and the best value so far{}.{}",
+      name, maximize ? "maximised" : "minimised",
+      constraints.empty()
+          ? std::string()
+          : fmt::format(" among the points that meet the constraints ({}, in SI units; "
+                        "the column feasible of objective_history.csv says which do)",
+                        constraint_list(constraints)),
+      kKindLegend);
   plot.data.push_back(plot_data("objective_history.csv", table));
   plot.commands = std::string(kKindFilter) + kScatterMargins +
                   panel_labels("point, in run order", response_label(files, objective)) +
@@ -333,7 +365,15 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
                   "  set grid\n  set key outside bottom center horizontal\n  plot "
                   "\"objective_history.csv\" using \"run\":\"best_so_far\" with steps lw 2 lc rgb "
                   "\"#555555\" title \"best so far\", \\\n       " +
-                  kind_clauses(files, "objective_history.csv", "run", name, true) + "\n";
+                  kind_clauses(files, "objective_history.csv", "run", name, true) +
+                  (constraints.empty()
+                       ? std::string()
+                       : fmt::format(", \\\n       \"objective_history.csv\" using \"run\":"
+                                     "(column(\"feasible\") == 0 ? column({}) : 1/0) with "
+                                     "points pt 6 ps 2.2 lw 1.5 lc rgb \"#d62728\" title "
+                                     "\"breaks a constraint\"",
+                                     gnuplot_quoted(name))) +
+                  "\n";
   return plot;
 }
 
@@ -413,6 +453,14 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
   return plot;
 }
 
+/// One panel per factor side by side.
+static void lay_out_factor_panels(Plot& plot, const std::string& panels, std::size_t count) {
+  plot.width = std::max(500, 380 * static_cast<int>(count));
+  plot.height = 420;
+  plot.commands = fmt::format("  set grid\n  set multiplot layout 1,{}\n", count) + panels +
+                  "  unset multiplot\n";
+}
+
 std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_t response,
                                           bool through_optimum) {
   const std::string& name = files.responses[response];
@@ -452,10 +500,42 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
     ++count;
   }
   if (count == 0) return std::nullopt;
-  plot.width = std::max(500, 380 * static_cast<int>(count));
-  plot.height = 420;
-  plot.commands = fmt::format("  set grid\n  set multiplot layout 1,{}\n", count) + panels +
-                  "  unset multiplot\n";
+  lay_out_factor_panels(plot, panels, count);
+  return plot;
+}
+
+std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile& effects,
+                                      std::size_t response) {
+  const std::string& name = files.responses[response];
+  const double sr = files.response_unit(response).scale;
+  Plot plot;
+  plot.name = "main_effects_" + name;
+  plot.title = fmt::format("Main effects on {}", name);
+  plot.caption = fmt::format(
+      "The surrogate's mean of {} along each factor, averaged over all the other factors in the "
+      "design space (main_effects.csv): a flat curve is a factor that barely matters on its own; "
+      "compare the Sobol' indices.",
+      response_label(files, response));
+  std::string panels;
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < files.factors.size(); ++j) {
+    const std::string& key = files.factors[j].key;
+    CsvTable table({key, "mean"});
+    for (std::size_t r = 0; r < effects.rows(); ++r) {
+      if (effects.text(r, "response") != name || effects.text(r, "factor") != key) continue;
+      table.add_row(
+          {effects.number(r, "value") * files.factor_unit(j).scale, effects.number(r, "mean") * sr});
+    }
+    if (table.rows() == 0) continue;
+    const std::string data = fmt::format("main_effect_{}_{}.csv", name, key);
+    plot.data.push_back(plot_data(data, table));
+    panels += panel_labels(factor_label(files, j), response_label(files, response)) +
+              factor_range(files, j, "x") + "  set key off\n" +
+              fmt::format("  plot \"{}\" using 1:2 with lines lw 2 lc rgb \"#08519c\"\n", data);
+    ++count;
+  }
+  if (count == 0) return std::nullopt;
+  lay_out_factor_panels(plot, panels, count);
   return plot;
 }
 

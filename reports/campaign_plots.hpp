@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/analysis_files.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/plot.hpp"
 
@@ -23,7 +24,10 @@ struct ChosenPoint {
 Plot design_matrix_plot(const CampaignFiles& files);
 Plot response_factor_plot(const CampaignFiles& files, std::size_t response);
 Plot point_temperatures_plot(const CampaignFiles& files, const std::vector<ChosenPoint>& chosen);
-Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, bool maximize);
+/// `constraints` (optimum.json's) decide which points count for the best value so far: a point
+/// that breaks one of them is drawn but never the best.
+Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, bool maximize,
+                            const std::vector<OptimumConstraint>& constraints);
 
 /// The surrogate's mean (colour, contours) and the design points over two factors, from
 /// surrogate_grid_<response>.csv; the optimum marked when given (factor key -> SI value).
@@ -35,6 +39,9 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
                                           bool through_optimum);
 /// Leave-one-out predictions (±2σ) against the observed values, from loo_<response>.csv.
 std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t response);
+/// Main-effect curves of one response (main_effects.csv), one panel per factor.
+std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile& effects,
+                                      std::size_t response);
 /// First-order and total Sobol' indices with their intervals, from sensitivity.csv.
 std::optional<Plot> sobol_plot(const CampaignFiles& files, const CsvFile& sensitivity,
                                std::size_t response);

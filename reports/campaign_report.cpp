@@ -391,7 +391,9 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
   if (files.intent.objective) {
     if (const auto k = response_index(files, *files.intent.objective)) {
       plots.overview.push_back(
-          folder.draw(objective_history_plot(files, *k, files.intent.maximize)));
+          folder.draw(objective_history_plot(
+              files, *k, files.intent.maximize,
+              optimum ? optimum->constraints : std::vector<OptimumConstraint>{})));
     }
   }
   const auto sensitivity_file = files.directory / "sensitivity.csv";
@@ -399,8 +401,16 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
       fs::exists(sensitivity_file) ? std::optional<CsvFile>(CsvFile::read(sensitivity_file))
                                    : std::nullopt;
   if (surrogates) draw_surrogate_plots(files, folder, *surrogates, optimum, plots, notes);
-  for (std::size_t k = 0; k < files.responses.size() && sensitivity; ++k) {
+  const auto effects_file = files.directory / "main_effects.csv";
+  const std::optional<CsvFile> effects =
+      fs::exists(effects_file) ? std::optional<CsvFile>(CsvFile::read(effects_file)) : std::nullopt;
+  for (std::size_t k = 0; k < files.responses.size(); ++k) {
+    if (!sensitivity) break;
     if (auto p = sobol_plot(files, *sensitivity, k)) plots.sensitivity.push_back(folder.draw(*p));
+    if (!effects) continue;
+    if (auto p = main_effects_plot(files, *effects, k)) {
+      plots.sensitivity.push_back(folder.draw(*p));
+    }
   }
   if (detailed) {
     plots.point = draw_simulation_plots(files.point_directory(detailed->id),

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ make cmake pkg-config git         # toolchain
+  g++ make cmake ninja-build pkg-config git  # toolchain
   libeigen3-dev                          # linear algebra
   libnlopt-dev libnlopt-cxx-dev          # optimisation
   libhdf5-dev hdf5-tools                 # result store (h5dump to inspect it)

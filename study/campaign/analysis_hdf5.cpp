@@ -20,7 +20,25 @@ std::string text_of(const fs::path& file) {
   return text.str();
 }
 
-void write_surrogates(store::Hdf5Writer& h5, const std::string& text) {
+void write_csv(store::Hdf5Writer& h5, const std::string& group, const fs::path& file);
+
+/// The surrogate's tables of `response` (written beside surrogate.json) as groups of `group`:
+/// loo (leave-one-out predictions), grid (the map over two factors), slice_<factor key>.
+void write_surrogate_tables(store::Hdf5Writer& h5, const std::string& group,
+                            const fs::path& directory, const std::string& response,
+                            const nlohmann::json& factors) {
+  const auto table = [&](const std::string& name, const std::string& file) {
+    if (fs::exists(directory / file)) write_csv(h5, group + "/" + name, directory / file);
+  };
+  table("loo", "loo_" + response + ".csv");
+  table("grid", "surrogate_grid_" + response + ".csv");
+  for (const nlohmann::json& factor : factors) {
+    const std::string key = factor.at("key");
+    table("slice_" + key, "slice_" + response + "_" + key + ".csv");
+  }
+}
+
+void write_surrogates(store::Hdf5Writer& h5, const std::string& text, const fs::path& directory) {
   const nlohmann::json record = nlohmann::json::parse(text);
   h5.group("/surrogate");
   h5.attribute("/surrogate", "json", text);
@@ -35,6 +53,7 @@ void write_surrogates(store::Hdf5Writer& h5, const std::string& text) {
       const double value = loo.at(metric).is_number() ? loo.at(metric).get<double>() : NAN;
       h5.write(group + "/loo_" + metric, std::vector<double>{value});
     }
+    write_surrogate_tables(h5, group, directory, response.at("name"), record.at("factors"));
   }
 }
 
@@ -86,7 +105,7 @@ void write_csv(store::Hdf5Writer& h5, const std::string& group, const fs::path& 
 
 void write_analysis_hdf5(store::Hdf5Writer& h5, const fs::path& directory) {
   if (fs::exists(directory / "surrogate.json")) {
-    write_surrogates(h5, text_of(directory / "surrogate.json"));
+    write_surrogates(h5, text_of(directory / "surrogate.json"), directory);
   }
   if (fs::exists(directory / "optimum.json"))
     write_optimum(h5, text_of(directory / "optimum.json"));

@@ -94,6 +94,7 @@ AnalysisSettings read_analysis_settings(const Config& config,
   settings.optimiser.seed = static_cast<unsigned long>(config.integer("campaign.seed"));
   settings.rounds = static_cast<int>(config.integer("optimize.rounds"));
   settings.batch = static_cast<int>(config.integer("optimize.batch"));
+  settings.failure_radius = config.real("optimize.failure_radius");
   settings.strategy = config.text("optimize.batch_strategy") == "constant-liar"
                           ? optimizer::BatchStrategy::constant_liar
                           : optimizer::BatchStrategy::kriging_believer;

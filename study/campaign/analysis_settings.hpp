@@ -45,6 +45,7 @@ struct AnalysisSettings {
   int batch = 1;
   optimizer::BatchStrategy strategy = optimizer::BatchStrategy::kriging_believer;
   double improvement_tolerance = 1e-3;  ///< fraction of the objective's observed range
+  double failure_radius = 0.1;          ///< on the unit cube, around each failed point
 };
 
 /// The analysis settings of a loaded campaign; `factors` are the design's factor keys in order.

@@ -38,6 +38,7 @@ std::optional<Eigen::MatrixXd> propose_refinement(const AnalysisSettings& settin
   request.known_constraints = problem.derived_constraints;
   request.search.seed = settings.optimiser.seed;
   request.failed = failed;
+  request.failure_radius = settings.failure_radius;
   if (failed.rows() > 0) {
     spdlog::info("refinement avoids {} point(s) that gave no {}", failed.rows(),
                  *settings.objective);

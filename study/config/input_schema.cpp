@@ -569,6 +569,12 @@ std::vector<KeySpec> campaign_keys() {
           .choice({"kriging-believer", "constant-liar"})
           .fallback(std::string("kriging-believer"))
           .doc("value pretended for the points already chosen in a batch"),
+      key("optimize.failure_radius")
+          .quantity("1")
+          .range(0.0, 1.0, true)
+          .fallback(0.1)
+          .doc("refinement proposes no point within this distance of a failed point, measured "
+               "on the design scaled to the unit cube (log-scaled factors by ratio)"),
       key("optimize.improvement_tolerance")
           .quantity("1")
           .non_negative()

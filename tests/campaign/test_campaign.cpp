@@ -278,6 +278,18 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
                             .c_str()),
             0);
   EXPECT_EQ(number_after(dmls::testing::slurp(listing), "(0): "), speed);
+  // The surrogate's tables are in campaign.h5 too: the first leave-one-out prediction there is
+  // the one of loo_temperature_cv.csv.
+  ASSERT_EQ(std::system(("h5dump -m %.17g -d /surrogate/temperature_cv/loo/predicted " +
+                         (out() / "campaign.h5").string() + " > " + listing)
+                            .c_str()),
+            0);
+  EXPECT_EQ(number_after(dmls::testing::slurp(listing), "(0): "),
+            std::stod(csv(out() / "loo_temperature_cv.csv").at(1).at(1)));
+  ASSERT_EQ(std::system(("h5dump -n " + (out() / "campaign.h5").string() + " > " + listing).c_str()),
+            0);
+  EXPECT_NE(dmls::testing::slurp(listing).find("/surrogate/temperature_cv/slice_laser.power/mean"),
+            std::string::npos);
 
   // A second run of the finished campaign runs nothing and writes the same optimum.
   const auto written = fs::last_write_time(out() / "points" / "000007" / "result.json");
@@ -298,6 +310,19 @@ TEST_F(Campaign, TooFewPointsForTheModelAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(refused.err.find("needs at least 8 successful points"), std::string::npos)
       << refused.err;
   EXPECT_FALSE(fs::exists(out() / "points" / "000001"));
+}
+
+TEST_F(Campaign, AFailureRadiusOutsideTheUnitCubeIsRefusedAtItsLine) {
+  for (const char* radius : {"0", "1.5"}) {
+    const std::string text = tiny_campaign(4) +
+                             "\n[optimize]\nobjective = \"temperature_cv\"\nfailure_radius = " +
+                             radius + "\n";
+    const dmls::testing::Outcome refused = run_dmls("check " + write(text).string(), folder_);
+    EXPECT_EQ(refused.exit_code, 2) << radius;
+    EXPECT_NE(refused.err.find("tiny.toml:50:18: error: optimize.failure_radius"),
+              std::string::npos)
+        << refused.err;
+  }
 }
 
 TEST_F(Campaign, PredictRefusesAnUnknownFactorAndADirectoryWithoutSurrogates) {

@@ -102,7 +102,8 @@ TEST_F(ReportOfACampaign, DrawsEveryPlotWithItsTableScriptAndSvg) {
                                              "loo_parity_temperature_cv",
                                              "surrogate_map_temperature_cv",
                                              "surrogate_slices_temperature_cv",
-                                             "sobol_temperature_cv"};
+                                             "sobol_temperature_cv",
+                                             "main_effects_temperature_cv"};
   for (const std::string& name : expected) {
     for (const char* extension : {".gp", ".png", ".svg"}) {
       const fs::path file = store() / "plots" / (name + extension);
@@ -186,6 +187,27 @@ TEST_F(ReportOfACampaign, TheHistoryNamesEachStageOfTheCampaign) {
   EXPECT_EQ(history.text(kVerificationPoint - 1, "stage"), "verification");
   const std::string script = slurp(store() / "plots" / "objective_history.gp");
   EXPECT_NE(script.find("set label \"round 1\""), std::string::npos);
+}
+
+TEST_F(ReportOfACampaign, TheBestSoFarCountsOnlyPointsThatMeetTheConstraints) {
+  const dmls::reports::CsvFile history =
+      dmls::reports::CsvFile::read(store() / "plots" / "objective_history.csv");
+  const dmls::reports::CsvFile results = dmls::reports::CsvFile::read(store() / "results.csv");
+  double best = NAN;
+  for (std::size_t r = 0; r < history.rows(); ++r) {
+    // The campaign's constraint: build_rate >= 50 mm^2/s.
+    std::size_t row = 0;
+    while (results.number(row, "id") != history.number(r, "id")) ++row;
+    const bool feasible = results.number(row, "build_rate") >= 50e-6;
+    EXPECT_EQ(history.number(r, "feasible"), feasible ? 1.0 : 0.0) << r;
+    const double value = history.number(r, "temperature_cv");
+    if (feasible && !(value >= best)) best = value;
+    if (std::isnan(best)) {
+      EXPECT_TRUE(std::isnan(history.number(r, "best_so_far"))) << r;
+    } else {
+      EXPECT_EQ(history.number(r, "best_so_far"), best) << r;
+    }
+  }
 }
 
 /// The linear interpolation of column `y` at x = `at` along column `x` (sorted).
