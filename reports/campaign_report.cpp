@@ -9,7 +9,9 @@
 #include "reports/campaign_files.hpp"
 #include "reports/campaign_plots.hpp"
 #include "reports/html_page.hpp"
+#include "reports/display_units.hpp"
 #include "reports/plot_section.hpp"
+#include "reports/plot_style.hpp"
 #include "reports/sha256.hpp"
 #include "reports/simulation_report.hpp"
 #include "reports/text_file.hpp"
@@ -292,6 +294,18 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
   }
 }
 
+/// "laser.power = 100 W, laser.speed = 800 mm/s" of the point in `row`.
+std::string factor_values(const CampaignFiles& files, std::size_t row) {
+  std::string text;
+  for (std::size_t j = 0; j < files.factors.size(); ++j) {
+    const DisplayUnit unit = files.factor_unit(j);
+    text += fmt::format("{}{} = {:.4g}{}{}", text.empty() ? "" : ", ", files.factors[j].key,
+                        files.results.number(row, files.factors[j].key) * unit.scale,
+                        unit.unit.empty() ? "" : " ", unit.unit);
+  }
+  return text;
+}
+
 std::vector<ChosenPoint> chosen_points(const CampaignFiles& files) {
   std::vector<ChosenPoint> chosen;
   const std::vector<std::size_t> done = files.done_rows();
@@ -317,6 +331,13 @@ std::vector<ChosenPoint> chosen_points(const CampaignFiles& files) {
   for (const std::size_t r : done) {
     if (files.kind(r) == "verification") {
       chosen.push_back({static_cast<int>(files.results.number(r, "id")), "verification"});
+    }
+  }
+  // A study without an objective (the reference model's two-level studies) compares its few
+  // points with each other: each gets a colour and its factor values as the label.
+  if (chosen.empty() && done.size() <= std::size(plot_style::kLineColours)) {
+    for (const std::size_t r : done) {
+      chosen.push_back({static_cast<int>(files.results.number(r, "id")), factor_values(files, r)});
     }
   }
   return chosen;

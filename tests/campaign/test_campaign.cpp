@@ -72,6 +72,12 @@ TEST_F(Campaign, RunsEveryPointOnOneSharedBedAndWritesConsistentTables) {
     EXPECT_GT(peak, 294.16);
   }
   EXPECT_TRUE(fs::exists(out() / "campaign.h5"));
+  // Without an objective the report compares the few points with each other, each named by its
+  // factor values.
+  const std::string curves = dmls::testing::slurp(out() / "plots" / "point_temperatures.gp");
+  for (std::size_t i = 1; i < design.size(); ++i) {
+    EXPECT_NE(curves.find(fmt::format("\"point {} (laser.power = ", i)), std::string::npos) << curves;
+  }
   const std::string h5 = (out() / "campaign.h5").string();
   const std::string listing = (folder_ / "h5.txt").string();
   ASSERT_EQ(std::system(("h5dump -m %.17g -d /points/000002/responses/peak_mean_temperature " + h5 +
