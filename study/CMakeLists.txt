@@ -54,6 +54,7 @@ add_library(dmls_study STATIC
   validation/sphere_pair_case.cpp
   validation/validation_case.cpp
   validation/validation_cases.cpp
+  validation/validation_file.cpp
 )
 target_include_directories(dmls_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

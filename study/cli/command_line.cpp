@@ -31,6 +31,7 @@
 #include "cli/report_command.hpp"
 #include "simulation/run_simulation.hpp"
 #include "validation/validation_case.hpp"
+#include "validation/validation_file.hpp"
 #if DMLS_WITH_MPI
 #include "campaign/mpi_executor.hpp"
 #include "campaign/mpi_session.hpp"
@@ -92,7 +93,30 @@ std::optional<config::Config> load(const std::string& file) {
   }
 }
 
+/// A validation file, or nothing when it is wrong (its diagnostics printed).
+std::optional<validation::ValidationFile> read_validation_file_logged(const std::string& file) {
+  try {
+    return validation::read_validation_file(file);
+  } catch (const config::InputError& error) {
+    for (const auto& d : error.diagnostics()) std::cerr << d.format() << '\n';
+    return std::nullopt;
+  }
+}
+
+/// `check` of a validation file: the cases it runs, at which size.
+int check_validation_file(const std::string& file) {
+  const std::optional<validation::ValidationFile> chosen = read_validation_file_logged(file);
+  if (!chosen) return kBadInput;
+  for (const validation::ValidationCase* c : chosen->cases) {
+    std::cout << fmt::format("{:<22} {}\n", c->name, c->description);
+  }
+  std::cout << fmt::format("\n{}: valid validation file ({} size)\n", file,
+                           chosen->size == validation::Size::full ? "full" : "reduced");
+  return kSuccess;
+}
+
 int check_command(const Arguments& args) {
+  if (validation::is_validation_file(args.input)) return check_validation_file(args.input);
   const auto config = load(args.input);
   if (!config) return kBadInput;
   std::cout << config::format_resolved(*config);
@@ -220,7 +244,10 @@ int campaign_over_mpi(const config::Config& config, const campaign::RunOptions& 
 #endif
 }
 
+int validation_file_command(const std::string& file);
+
 int campaign_command(const Arguments& args) {
+  if (validation::is_validation_file(args.input)) return validation_file_command(args.input);
   const auto config = load(args.input);
   if (!config) return kBadInput;
   if (!config->is_campaign()) {
@@ -342,6 +369,22 @@ int reference_command(const Arguments& args) {
   return kSuccess;
 }
 
+/// Runs the cases and prints each report; succeeds when every row is within tolerance.
+int run_validation_cases(const std::vector<const validation::ValidationCase*>& chosen,
+                         validation::Size size) {
+  bool all_passed = true;
+  for (const validation::ValidationCase* c : chosen) {
+    spdlog::info("validation case {} ({} size)", c->name,
+                 size == validation::Size::full ? "full" : "reduced");
+    const validation::ValidationReport report = c->run(size);
+    std::cout << validation::format_report(report) << std::flush;
+    all_passed = all_passed && report.passed();
+  }
+  std::cout << (all_passed ? "all validation rows within tolerance\n"
+                           : "some validation rows are out of tolerance\n");
+  return all_passed ? kSuccess : kRunFailed;
+}
+
 int validate_command(const Arguments& args) {
   const auto& cases = validation::validation_cases();
   if (args.list_validations) {
@@ -366,18 +409,14 @@ int validate_command(const Arguments& args) {
   if (chosen.empty()) {
     for (const auto& c : cases) chosen.push_back(&c);
   }
-  const auto size = args.full_validation ? validation::Size::full : validation::Size::reduced;
-  bool all_passed = true;
-  for (const validation::ValidationCase* c : chosen) {
-    spdlog::info("validation case {} ({} size)", c->name,
-                 args.full_validation ? "full" : "reduced");
-    const validation::ValidationReport report = c->run(size);
-    std::cout << validation::format_report(report) << std::flush;
-    all_passed = all_passed && report.passed();
-  }
-  std::cout << (all_passed ? "all validation rows within tolerance\n"
-                           : "some validation rows are out of tolerance\n");
-  return all_passed ? kSuccess : kRunFailed;
+  return run_validation_cases(
+      chosen, args.full_validation ? validation::Size::full : validation::Size::reduced);
+}
+
+/// `dmls-study campaigns/validation/NAME.toml`: the cases and size the file names.
+int validation_file_command(const std::string& file) {
+  const std::optional<validation::ValidationFile> chosen = read_validation_file_logged(file);
+  return chosen ? run_validation_cases(chosen->cases, chosen->size) : kBadInput;
 }
 
 void add_global_options(CLI::App& app, GlobalOptions& options) {

@@ -131,6 +131,36 @@ TEST_F(CommandLine, ValidateListsRunsAndRejectsUnknownCases) {
   EXPECT_NE(unknown.err.find("did you mean restitution?"), std::string::npos) << unknown.err;
 }
 
+TEST_F(CommandLine, AValidationFileRunsItsCasesAtItsSize) {
+  const Outcome ran =
+      run(write("val.toml", "[validation]\ncases = [\"restitution\"]\nsize = \"reduced\"\n")
+              .string());
+  EXPECT_EQ(ran.exit_code, 0) << ran.err;
+  EXPECT_NE(ran.err.find("validation case restitution (reduced size)"), std::string::npos)
+      << ran.err;
+  EXPECT_NE(ran.out.find("all validation rows within tolerance"), std::string::npos) << ran.out;
+}
+
+TEST_F(CommandLine, AValidationFileNamingNoCaseOrAnotherSizeIsRefusedAtItsLine) {
+  const Outcome unknown =
+      run(write("val.toml", "[validation]\ncases = [\"packing\", \"hoper\"]\n").string());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("val.toml:2:21: error: validation.cases: no case 'hoper' (did you "
+                             "mean hopper?)"),
+            std::string::npos)
+      << unknown.err;
+  const Outcome size = run(
+      "check " +
+      write("size.toml", "[validation]\ncases = [\"packing\"]\nsize = \"huge\"\n").string());
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_NE(size.err.find("size.toml:3:8: error: validation.size: must be \"full\" or \"reduced\""),
+            std::string::npos)
+      << size.err;
+  const Outcome empty = run(write("empty.toml", "[validation]\ncases = []\n").string());
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_NE(empty.err.find("validation.cases: names no case"), std::string::npos) << empty.err;
+}
+
 TEST_F(CommandLine, EveryShippedCampaignFilePassesCheck) {
   std::size_t checked = 0;
   for (const auto& entry :
