@@ -86,7 +86,7 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
       now_running = stages;
     }
     if (batch.empty()) {
-      running(now_running);
+      if (running) running(now_running);
       continue;
     }
     seen += batch.size();
