@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# CTest runs tests side by side (ctest -j); each test's OpenMP loops use one thread so that they
+# never oversubscribe the cores (tests of thread counts set their own).
+set(DMLS_TEST_ENVIRONMENT ENVIRONMENT OMP_NUM_THREADS=1)
+
 # Unit and property tests of the engine alone: their own binary, so that CI can build and run
 # them under the sanitizers without the rest (CTest label `engine`).
 add_executable(dmls_engine_tests
@@ -14,7 +18,8 @@ add_subdirectory(thermal)
 add_subdirectory(process)
 target_link_libraries(dmls_engine_tests PRIVATE dmls_engine dmls_warnings GTest::gtest_main)
 target_compile_definitions(dmls_engine_tests PRIVATE DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine
+                     ${DMLS_TEST_ENVIRONMENT})
 
 # Unit and property tests of the other libraries, and of the command line.
 add_executable(dmls_tests
@@ -52,12 +57,14 @@ if(DMLS_MPI)
   target_compile_definitions(dmls_tests PRIVATE DMLS_WITH_MPI=1 DMLS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(dmls_tests dmls-study)
-gtest_discover_tests(dmls_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+gtest_discover_tests(dmls_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+                     ${DMLS_TEST_ENVIRONMENT})
 
 # Validation cases at reduced size: physics against theory (CTest label `validation`).
 add_executable(dmls_validation_tests validation/test_validation_cases.cpp)
 target_link_libraries(dmls_validation_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
-gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation)
+gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation
+                     ${DMLS_TEST_ENVIRONMENT})
 
 # The reports end to end: a tiny campaign, its report, plots and ParaView files (CTest label
 # `integration`).
@@ -72,4 +79,4 @@ add_dependencies(dmls_report_tests dmls-study)
 # One CTest test for the whole binary: its tests share one campaign run (SetUpTestSuite), which
 # CTest would otherwise repeat in a process per test.
 add_test(NAME ReportOfACampaign COMMAND dmls_report_tests)
-set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration)
+set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration ${DMLS_TEST_ENVIRONMENT})
