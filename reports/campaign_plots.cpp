@@ -320,9 +320,9 @@ bool meets_constraints(const CampaignFiles& files, std::size_t row,
 std::string constraint_list(const std::vector<OptimumConstraint>& constraints) {
   std::string list;
   for (const OptimumConstraint& c : constraints) {
-    list += fmt::format("{}{} {} {:.4g}", list.empty() ? "" : ", ",
-                        c.name.substr(0, c.name.find(' ')), c.relation == "at_most" ? "≤" : "≥",
-                        c.limit);
+    list +=
+        fmt::format("{}{} {} {:.4g}", list.empty() ? "" : ", ", c.name.substr(0, c.name.find(' ')),
+                    c.relation == "at_most" ? "≤" : "≥", c.limit);
   }
   return list;
 }
@@ -359,21 +359,21 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
                         constraint_list(constraints)),
       kKindLegend);
   plot.data.push_back(plot_data("objective_history.csv", table));
-  plot.commands = std::string(kKindFilter) + kScatterMargins +
-                  panel_labels("point, in run order", response_label(files, objective)) +
-                  "  set tmargin 3\n" + stage_markers(files) +
-                  "  set grid\n  set key outside bottom center horizontal\n  plot "
-                  "\"objective_history.csv\" using \"run\":\"best_so_far\" with steps lw 2 lc rgb "
-                  "\"#555555\" title \"best so far\", \\\n       " +
-                  kind_clauses(files, "objective_history.csv", "run", name, true) +
-                  (constraints.empty()
-                       ? std::string()
-                       : fmt::format(", \\\n       \"objective_history.csv\" using \"run\":"
-                                     "(column(\"feasible\") == 0 ? column({}) : 1/0) with "
-                                     "points pt 6 ps 2.2 lw 1.5 lc rgb \"#d62728\" title "
-                                     "\"breaks a constraint\"",
-                                     gnuplot_quoted(name))) +
-                  "\n";
+  plot.commands =
+      std::string(kKindFilter) + kScatterMargins +
+      panel_labels("point, in run order", response_label(files, objective)) + "  set tmargin 3\n" +
+      stage_markers(files) +
+      "  set grid\n  set key outside bottom center horizontal\n  plot "
+      "\"objective_history.csv\" using \"run\":\"best_so_far\" with steps lw 2 lc rgb "
+      "\"#555555\" title \"best so far\", \\\n       " +
+      kind_clauses(files, "objective_history.csv", "run", name, true) +
+      (constraints.empty() ? std::string()
+                           : fmt::format(", \\\n       \"objective_history.csv\" using \"run\":"
+                                         "(column(\"feasible\") == 0 ? column({}) : 1/0) with "
+                                         "points pt 6 ps 2.2 lw 1.5 lc rgb \"#d62728\" title "
+                                         "\"breaks a constraint\"",
+                                         gnuplot_quoted(name))) +
+      "\n";
   return plot;
 }
 
@@ -523,8 +523,8 @@ std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile&
     CsvTable table({key, "mean"});
     for (std::size_t r = 0; r < effects.rows(); ++r) {
       if (effects.text(r, "response") != name || effects.text(r, "factor") != key) continue;
-      table.add_row(
-          {effects.number(r, "value") * files.factor_unit(j).scale, effects.number(r, "mean") * sr});
+      table.add_row({effects.number(r, "value") * files.factor_unit(j).scale,
+                     effects.number(r, "mean") * sr});
     }
     if (table.rows() == 0) continue;
     const std::string data = fmt::format("main_effect_{}_{}.csv", name, key);

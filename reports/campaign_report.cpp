@@ -8,8 +8,8 @@
 #include "reports/analysis_files.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/campaign_plots.hpp"
-#include "reports/html_page.hpp"
 #include "reports/display_units.hpp"
+#include "reports/html_page.hpp"
 #include "reports/plot_section.hpp"
 #include "reports/plot_style.hpp"
 #include "reports/sha256.hpp"
@@ -411,10 +411,9 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
   plots.overview.push_back(folder.draw(point_temperatures_plot(files, chosen)));
   if (files.intent.objective) {
     if (const auto k = response_index(files, *files.intent.objective)) {
-      plots.overview.push_back(
-          folder.draw(objective_history_plot(
-              files, *k, files.intent.maximize,
-              optimum ? optimum->constraints : std::vector<OptimumConstraint>{})));
+      plots.overview.push_back(folder.draw(objective_history_plot(
+          files, *k, files.intent.maximize,
+          optimum ? optimum->constraints : std::vector<OptimumConstraint>{})));
     }
   }
   const auto sensitivity_file = files.directory / "sensitivity.csv";

@@ -35,8 +35,7 @@ simulation::BedStart make_job_bed(const config::Config& point, const fs::path& d
 }
 
 PointRecord run_job_point(const config::Config& point, const Job& job, const fs::path& directory,
-                          const simulation::BedStart& bed,
-                          const simulation::ProgressLine& progress,
+                          const simulation::BedStart& bed, const simulation::ProgressLine& progress,
                           const simulation::StageStarting& starting) {
   const auto start = std::chrono::steady_clock::now();
   PointRecord r;

@@ -247,12 +247,12 @@ class Run {
       failed += records_.at(id).ok ? 0 : 1;
     }
     const double elapsed = seconds_since(start);
-    const std::string eta =
-        seen == 0 ? std::string("?")
-                  : fmt::format("{:.0f}", elapsed / static_cast<double>(seen) *
-                                              static_cast<double>(expected - seen));
-    std::string line = fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s",
-                                   finished, outcome_.points, failed, elapsed, eta);
+    const std::string eta = seen == 0
+                                ? std::string("?")
+                                : fmt::format("{:.0f}", elapsed / static_cast<double>(seen) *
+                                                            static_cast<double>(expected - seen));
+    std::string line = fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s", finished,
+                                   outcome_.points, failed, elapsed, eta);
     constexpr std::size_t kShown = 4;  // more would not fit a terminal's line
     std::size_t shown = 0;
     for (const auto& [id, stage] : running_) {

@@ -115,7 +115,8 @@ int wait_for(pid_t child, const fs::path& scratch, const WhileWaiting& waiting) 
     const pid_t ended = waitpid(child, &status, waiting.call ? WNOHANG : 0);
     if (ended == child) return status;
     if (ended < 0 && errno != EINTR) {
-      throw std::runtime_error(fmt::format("cannot wait for a job process: {}", std::strerror(errno)));
+      throw std::runtime_error(
+          fmt::format("cannot wait for a job process: {}", std::strerror(errno)));
     }
     if (ended == 0) {
       std::this_thread::sleep_for(kPoll);

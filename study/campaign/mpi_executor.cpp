@@ -100,18 +100,21 @@ void MpiExecutor::run_points(const CampaignStore& store, const std::vector<Job>&
                              const PointsFinished& finished, const PointsRunning& running) {
   if (points.empty()) return;
   spdlog::info("running {} points on {} worker rank(s)", points.size(), ranks_ - 1);
-  schedule("point", points, [&](const Job& job, const json& result, const json& files) {
-    if (result.contains("error")) {
-      finished({failed_record(job, result.at("error"))});
-      return;
-    }
-    for (const json& line : result.at("log")) {
-      spdlog::debug("point {}: {}", job.id, line.get<std::string>());
-    }
-    fs::remove_all(store.point_directory(job.id));
-    write_files(store.point_directory(job.id), files);
-    finished({record_from_json(result.at("record"))});
-  }, running);
+  schedule(
+      "point", points,
+      [&](const Job& job, const json& result, const json& files) {
+        if (result.contains("error")) {
+          finished({failed_record(job, result.at("error"))});
+          return;
+        }
+        for (const json& line : result.at("log")) {
+          spdlog::debug("point {}: {}", job.id, line.get<std::string>());
+        }
+        fs::remove_all(store.point_directory(job.id));
+        write_files(store.point_directory(job.id), files);
+        finished({record_from_json(result.at("record"))});
+      },
+      running);
 }
 
 void MpiExecutor::dispatch(const std::string& kind, std::deque<Attempt>& queue) {
@@ -157,9 +160,10 @@ std::map<int, MpiExecutor::Attempt> MpiExecutor::drop_silent_ranks() {
     dropped.emplace(rank, std::move(it->second));
     it = running_.erase(it);
     lost_ranks_.insert(rank);
-    spdlog::error("rank {} sent nothing for {} s while running a job: given up (its process or "
-                  "its node is gone)",
-                  rank, silence_limit_.count());
+    spdlog::error(
+        "rank {} sent nothing for {} s while running a job: given up (its process or "
+        "its node is gone)",
+        rank, silence_limit_.count());
   }
   return dropped;
 }

@@ -77,7 +77,7 @@ class MpiExecutor : public PointExecutor {
 
   int ranks_ = 1;
   std::chrono::seconds silence_limit_;
-  std::map<int, Attempt> running_;  ///< by rank
+  std::map<int, Attempt> running_;                                   ///< by rank
   std::map<int, std::chrono::steady_clock::time_point> last_heard_;  ///< ranks running a job
   std::set<int> lost_ranks_;
   std::map<int, std::string> activity_;  ///< by rank, from the heartbeats

@@ -24,11 +24,11 @@
 #include "campaign/slurm_script.hpp"
 #include "campaign/store_merge.hpp"
 #include "campaign/threaded_executor.hpp"
+#include "cli/report_command.hpp"
 #include "config/listing.hpp"
 #include "config/loader.hpp"
 #include "config/schema.hpp"
 #include "engine/dem_system.hpp"
-#include "cli/report_command.hpp"
 #include "simulation/run_simulation.hpp"
 #include "validation/validation_case.hpp"
 #include "validation/validation_file.hpp"
@@ -272,7 +272,8 @@ int campaign_command(const Arguments& args) {
     }
     options.directory = options.directory / "partials" / options.points->directory_name();
   }
-  if (campaign::mpi_launch_size() > 1) return campaign_over_mpi(*config, options, args.rank_timeout);
+  if (campaign::mpi_launch_size() > 1)
+    return campaign_over_mpi(*config, options, args.rank_timeout);
   campaign::ThreadedExecutor executor(*config, options.threads);
   return run_and_report(*config, options, executor);
 }

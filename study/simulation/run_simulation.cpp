@@ -88,7 +88,8 @@ SimulationResult run_simulation(const config::Config& config,
   Observer observer(directory, setup.spec, progress);
   engine::ProcessRun run = start_run(setup, observer, bed);
   while (!run.finished()) {
-    if (starting) starting(fmt::format("{}, layer {}", run.next_stage_type(), run.position().layer));
+    if (starting)
+      starting(fmt::format("{}, layer {}", run.next_stage_type(), run.position().layer));
     run.run_stage();
   }
   observer.finish();

@@ -1,7 +1,6 @@
 #include "validation_file.hpp"
 
 #include <fmt/format.h>
-
 #include <toml++/toml.h>
 
 #include "config/diagnostic.hpp"

@@ -76,7 +76,8 @@ TEST_F(Campaign, RunsEveryPointOnOneSharedBedAndWritesConsistentTables) {
   // factor values.
   const std::string curves = dmls::testing::slurp(out() / "plots" / "point_temperatures.gp");
   for (std::size_t i = 1; i < design.size(); ++i) {
-    EXPECT_NE(curves.find(fmt::format("\"point {} (laser.power = ", i)), std::string::npos) << curves;
+    EXPECT_NE(curves.find(fmt::format("\"point {} (laser.power = ", i)), std::string::npos)
+        << curves;
   }
   const std::string h5 = (out() / "campaign.h5").string();
   const std::string listing = (folder_ / "h5.txt").string();
@@ -292,8 +293,8 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
             0);
   EXPECT_EQ(number_after(dmls::testing::slurp(listing), "(0): "),
             std::stod(csv(out() / "loo_temperature_cv.csv").at(1).at(1)));
-  ASSERT_EQ(std::system(("h5dump -n " + (out() / "campaign.h5").string() + " > " + listing).c_str()),
-            0);
+  ASSERT_EQ(
+      std::system(("h5dump -n " + (out() / "campaign.h5").string() + " > " + listing).c_str()), 0);
   EXPECT_NE(dmls::testing::slurp(listing).find("/surrogate/temperature_cv/slice_laser.power/mean"),
             std::string::npos);
 
@@ -320,9 +321,9 @@ TEST_F(Campaign, TooFewPointsForTheModelAreRefusedBeforeAnythingRuns) {
 
 TEST_F(Campaign, AFailureRadiusOutsideTheUnitCubeIsRefusedAtItsLine) {
   for (const char* radius : {"0", "1.5"}) {
-    const std::string text = tiny_campaign(4) +
-                             "\n[optimize]\nobjective = \"temperature_cv\"\nfailure_radius = " +
-                             radius + "\n";
+    const std::string text =
+        tiny_campaign(4) +
+        "\n[optimize]\nobjective = \"temperature_cv\"\nfailure_radius = " + radius + "\n";
     const dmls::testing::Outcome refused = run_dmls("check " + write(text).string(), folder_);
     EXPECT_EQ(refused.exit_code, 2) << radius;
     EXPECT_NE(refused.err.find("tiny.toml:50:18: error: optimize.failure_radius"),

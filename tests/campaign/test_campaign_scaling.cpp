@@ -186,9 +186,9 @@ TEST_F(CampaignScaling, AKilledWorkerRankIsGivenUpAndTheCampaignFinishes) {
   if (!kWithMpi) GTEST_SKIP() << "built without MPI";
   const fs::path file = write("tiny.toml", tiny_campaign(4, "", "20 ms"));
   const fs::path store = folder_ / "mpi";
-  const pid_t launcher = launch(mpirun(3) + "--enable-recovery " + DMLS_EXECUTABLE +
-                                " --threads 1 --rank-timeout 3 " + file.string() + " -o " +
-                                store.string() + " 2>" + (folder_ / "err.txt").string());
+  const pid_t launcher =
+      launch(mpirun(3) + "--enable-recovery " + DMLS_EXECUTABLE + " --threads 1 --rank-timeout 3 " +
+             file.string() + " -o " + store.string() + " 2>" + (folder_ / "err.txt").string());
   ASSERT_GT(launcher, 0);
   // The rank running the first job (the bed's), not the job's process: the rank itself dies.
   const pid_t job = first_job_process(launcher);

@@ -132,9 +132,8 @@ TEST_F(CommandLine, ValidateListsRunsAndRejectsUnknownCases) {
 }
 
 TEST_F(CommandLine, AValidationFileRunsItsCasesAtItsSize) {
-  const Outcome ran =
-      run(write("val.toml", "[validation]\ncases = [\"restitution\"]\nsize = \"reduced\"\n")
-              .string());
+  const Outcome ran = run(
+      write("val.toml", "[validation]\ncases = [\"restitution\"]\nsize = \"reduced\"\n").string());
   EXPECT_EQ(ran.exit_code, 0) << ran.err;
   EXPECT_NE(ran.err.find("validation case restitution (reduced size)"), std::string::npos)
       << ran.err;
@@ -149,9 +148,9 @@ TEST_F(CommandLine, AValidationFileNamingNoCaseOrAnotherSizeIsRefusedAtItsLine) 
                              "mean hopper?)"),
             std::string::npos)
       << unknown.err;
-  const Outcome size = run(
-      "check " +
-      write("size.toml", "[validation]\ncases = [\"packing\"]\nsize = \"huge\"\n").string());
+  const Outcome size =
+      run("check " +
+          write("size.toml", "[validation]\ncases = [\"packing\"]\nsize = \"huge\"\n").string());
   EXPECT_EQ(size.exit_code, 2);
   EXPECT_NE(size.err.find("size.toml:3:8: error: validation.size: must be \"full\" or \"reduced\""),
             std::string::npos)
