@@ -32,11 +32,6 @@ void write_activity(const fs::path& scratch, const std::string& activity) {
   fs::rename(aside, scratch / kActivityFile, ignored);
 }
 
-std::string read_activity(const fs::path& scratch) {
-  std::ifstream in(scratch / kActivityFile);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 fs::path make_scratch() {
   std::string pattern = (fs::temp_directory_path() / "dmls-job-XXXXXX").string();
   if (mkdtemp(pattern.data()) == nullptr) {
@@ -49,6 +44,11 @@ fs::path make_scratch() {
 std::vector<std::uint8_t> read_bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string read_activity(const fs::path& scratch) {
+  const std::vector<std::uint8_t> bytes = read_bytes(scratch / kActivityFile);
+  return {bytes.begin(), bytes.end()};
 }
 
 /// The child: runs the work, writes its result, and leaves without running the parent's exit

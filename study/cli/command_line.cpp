@@ -79,10 +79,11 @@ void configure_logging(const GlobalOptions& options) {
   omp_set_num_threads(options.threads > 0 ? options.threads : omp_get_num_procs());
 }
 
-/// Loads an input file; prints its problems and returns nullopt when it is rejected.
-std::optional<config::Config> load(const std::string& file) {
+/// What `read` makes of `file`, or nothing when the input is rejected (its diagnostics printed).
+template <class Read>
+auto read_logged(const std::string& file, const Read& read) -> std::optional<decltype(read(file))> {
   try {
-    return config::load_input(file);
+    return read(file);
   } catch (const config::InputError& rejected) {
     for (const config::Diagnostic& problem : rejected.diagnostics()) {
       std::cerr << problem.format() << '\n';
@@ -93,14 +94,15 @@ std::optional<config::Config> load(const std::string& file) {
   }
 }
 
+/// Loads an input file; prints its problems and returns nullopt when it is rejected.
+std::optional<config::Config> load(const std::string& file) {
+  return read_logged(file, [](const std::string& f) { return config::load_input(f); });
+}
+
 /// A validation file, or nothing when it is wrong (its diagnostics printed).
 std::optional<validation::ValidationFile> read_validation_file_logged(const std::string& file) {
-  try {
-    return validation::read_validation_file(file);
-  } catch (const config::InputError& error) {
-    for (const auto& d : error.diagnostics()) std::cerr << d.format() << '\n';
-    return std::nullopt;
-  }
+  return read_logged(file,
+                     [](const std::string& f) { return validation::read_validation_file(f); });
 }
 
 /// `check` of a validation file: the cases it runs, at which size.
