@@ -18,8 +18,10 @@ option(DMLS_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 # Warnings are errors for our own targets only (dependencies' headers are SYSTEM includes).
 add_library(dmls_warnings INTERFACE)
 target_compile_options(dmls_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
-# Our numerics never read errno, so sqrt can be a single instruction.
-target_compile_options(dmls_warnings INTERFACE -fno-math-errno)
+# Our numerics never read errno or the floating-point exception flags, so sqrt can be a single
+# instruction and a division or square root may be evaluated where its result is then not
+# selected (which lets the contact loops run in vector registers; results are unchanged).
+target_compile_options(dmls_warnings INTERFACE -fno-math-errno -fno-trapping-math)
 # The engine's kernels are built for this processor; the rest need no tuning.
 add_library(dmls_native INTERFACE)
 if(DMLS_NATIVE)

@@ -135,9 +135,10 @@ void DemSystem::compute_forces() {
 template <class Model, bool conduct>
 void DemSystem::run_kernels() {
   Particles& p = particles_;
-  worst_overlap_ = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_,
-                                                  pair_forces_, settings_.conductance.model);
-  gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_, settings_.gravity);
+  worst_overlap_ =
+      evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
+                                     settings_.conductance.model, settings_.gravity);
+  gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_);
   add_wall_forces<Model, conduct>();
 }
 
@@ -275,7 +276,8 @@ void DemSystem::rebuild() {
 
 void DemSystem::build_lists(const std::vector<std::int64_t>& slots) {
   neighbors_.build(particles_, slots);
-  pair_forces_.reset(neighbors_.shear, table_.has_rolling_friction(), settings_.conduction);
+  pair_forces_.reset(neighbors_.shear, particles_.size(), table_.has_rolling_friction(),
+                     settings_.conduction);
   if (!slots.empty()) wall_history_.remap(slots);
   find_wall_candidates();
   if (settings_.conduction) check_thermal_step();

@@ -92,15 +92,21 @@ void NeighborList::find_pairs(const Particles& particles) {
     for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t j) { partner[slot++] = j; });
     std::sort(partner.begin() + first[i], partner.begin() + first[i + 1]);
   }
+  owner.resize(partner.size());
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (std::int64_t i = 0; i < count; ++i) {
+    std::fill(owner.begin() + first[i], owner.begin() + first[i + 1],
+              static_cast<std::uint32_t>(i));
+  }
 }
 
 void NeighborList::index_partners(std::size_t count) {
   as_partner_first.assign(count + 1, 0);
   for (const std::uint32_t j : partner) ++as_partner_first[j + 1];
   for (std::size_t k = 0; k < count; ++k) as_partner_first[k + 1] += as_partner_first[k];
-  as_partner_pair.resize(partner.size());
+  partner_position.resize(partner.size());
   std::vector<std::uint32_t> fill(as_partner_first.begin(), as_partner_first.end() - 1);
-  for (std::uint32_t p = 0; p < partner.size(); ++p) as_partner_pair[fill[partner[p]]++] = p;
+  for (std::uint32_t p = 0; p < partner.size(); ++p) partner_position[p] = fill[partner[p]]++;
 }
 
 }  // namespace dmls::engine

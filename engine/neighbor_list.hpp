@@ -2,11 +2,11 @@
 // Verlet neighbour lists built from a cell grid, with contact history that survives rebuilds.
 //
 // The list is a half list in compressed-row form: particle i's partners j > i are
-// partner[first[i] .. first[i+1]), ascending, each within r_i + r_j + skin. Each pair owns a slot
-// for its tangential history and for the force the pair kernel computes, so every pair is
-// evaluated once; `as_partner` lists, for each particle, the pair slots where it is the partner,
-// in ascending order, so each particle then sums its own forces in a fixed order. Results are
-// therefore bit-identical for any thread count, with no atomics.
+// partner[first[i] .. first[i+1]), ascending, each within r_i + r_j + skin (owner[] holds the i of
+// each slot). Each pair owns a slot for its tangential history, so every pair is evaluated once;
+// the partner order (`as_partner_first`, `partner_position`) groups, for each particle, the pairs
+// where it is the partner, ascending, so that each particle sums its own forces in a fixed order.
+// Results are therefore bit-identical for any thread count, with no atomics.
 //
 // The list is rebuilt when some particle has moved more than half the skin since the last build;
 // the cost of a build is O(N) (cells of size 2 r_max + skin, 27-cell stencil).
@@ -36,9 +36,12 @@ class NeighborList {
 
   std::vector<std::uint32_t> first;             ///< size N + 1
   std::vector<std::uint32_t> partner;           ///< size P
+  std::vector<std::uint32_t> owner;             ///< size P: the particle i of each pair
   std::vector<Vec3> shear;                      ///< size P, tangential history of each pair
   std::vector<std::uint32_t> as_partner_first;  ///< size N + 1
-  std::vector<std::uint32_t> as_partner_pair;   ///< size P: pair slots, ascending per particle
+  /// size P: where each pair stands in the partner order, in which particle k's pairs as the
+  /// partner are as_partner_first[k] .. as_partner_first[k+1], ascending by pair slot.
+  std::vector<std::uint32_t> partner_position;
 
  private:
   void find_pairs(const Particles& particles);

@@ -1,9 +1,11 @@
 #pragma once
 // The particle-particle contact kernel: one evaluation per pair of the half neighbour list.
 //
-// For every listed pair the kernel computes the contact force and the torques on both particles
-// and stores them in the pair's slot; the gather kernel then lets each particle sum its own slots.
-// Pairs not in contact lose their tangential history (the contact has ended).
+// Particles are taken in blocks: the block's pairs in contact are found first, then evaluated in
+// one loop, each storing its force and torque lever in the pair's slot; each particle of the block
+// then sums the slots of its own pairs (where it is the lower index) while they are in cache, and
+// the gather kernel later adds, for each particle, the slots where it is the partner. Pairs no
+// longer in contact lose their tangential history (the contact has ended).
 //
 // With heat conduction (a template flag, so the mechanics-only kernel is unchanged and the choice
 // is made once per kernel) each contact also stores its heat flow h (T_j - T_i) into i, with
@@ -23,20 +25,30 @@
 
 namespace dmls::engine {
 
-/// What the pair kernel leaves in each pair slot: the force on the lower-index particle i, the
-/// lever n x F_t from which both torques follow (-r_i lever on i, -r_j lever on j), and the
-/// rolling torque when the model has one, and the heat flow into i with conduction. Slots of pairs
-/// not in contact hold zeros, so the gather adds every slot without testing.
+/// What the pair kernel leaves behind. Per pair, stored in the partner order of the list
+/// (NeighborList::partner_position) so that each particle's gather reads one contiguous run: the
+/// force on the lower-index particle i, the lever n x F_t from which both torques follow (-r_i
+/// lever on i, -r_j lever on j), the rolling torque when the model has one and the heat flow into
+/// i with conduction; pairs not in contact hold zeros, so the gather adds them without testing.
+/// Per particle: the sums over the pairs where it is the lower index ("own" pairs), made by the
+/// pair kernel while they are in cache, so the gather only visits the pairs where it is the
+/// partner.
 struct PairForces {
-  std::vector<std::uint8_t> touching;
+  std::vector<std::uint8_t> touching;  ///< per pair slot (list order)
   std::vector<Vec3> force;
   std::vector<Vec3> lever;
   std::vector<Vec3> rolling;  ///< empty unless the model has rolling resistance
   std::vector<double> heat;   ///< W into i; empty unless heat is conducted
 
+  std::vector<Vec3> own_force;  ///< weight plus the forces of the own pairs
+  std::vector<Vec3> own_lever;
+  std::vector<Vec3> own_rolling;  ///< empty unless the model has rolling resistance
+  std::vector<double> own_heat;   ///< empty unless heat is conducted
+
   /// Fresh slots after a neighbour-list build: zero forces, and pairs with carried history
   /// marked touching so that the kernel clears it if the contact has ended.
-  void reset(const std::vector<Vec3>& shear, bool with_rolling, bool with_heat) {
+  void reset(const std::vector<Vec3>& shear, std::size_t particles, bool with_rolling,
+             bool with_heat) {
     const std::size_t pairs = shear.size();
     touching.resize(pairs);
     for (std::size_t p = 0; p < pairs; ++p) touching[p] = norm2(shear[p]) > 0.0 ? 1 : 0;
@@ -44,102 +56,218 @@ struct PairForces {
     lever.assign(pairs, Vec3{});
     rolling.assign(with_rolling ? pairs : 0, Vec3{});
     heat.assign(with_heat ? pairs : 0, 0.0);
+    own_force.resize(particles);
+    own_lever.resize(particles);
+    own_rolling.resize(with_rolling ? particles : 0);
+    own_heat.resize(with_heat ? particles : 0);
   }
 };
 
-/// max(worst, overlap / radius), without the division when it cannot raise the maximum: if the
-/// quotient rounds above `worst`, the exact quotient exceeds it, so the overlap exceeds the exact
-/// product worst * radius, and so the rounded product shrunk by far more than its rounding error.
-inline double raise_worst_overlap(double worst, double overlap, double radius) {
-  if (overlap < worst * radius * (1.0 - 1e-12)) return worst;
-  return std::max(worst, overlap / radius);
+/// The pairs in contact among the own pairs of a block of particles, in list order, and what
+/// their evaluation gives. Finding them first, without a branch, and evaluating them in a second,
+/// branch-free loop over contiguous arrays lets the compiler evaluate several contacts at once in
+/// vector registers; the unpredictable "touching or not" test (about half the listed pairs touch)
+/// stays out of that loop.
+class BlockContacts {
+ public:
+  std::vector<std::uint32_t> pair;   ///< the pair slot of each contact
+  std::vector<std::uint32_t> first;  ///< contacts of the block's k-th particle start at first[k]
+  std::vector<Vec3> force, lever, rolling, shear;
+  std::vector<double> heat, relative_overlap;
+
+  std::uint32_t size() const { return first.back(); }
+
+  /// Collects the contacts of particles [begin, end); clears the slots of contacts that ended.
+  template <bool with_rolling, bool conduct>
+  void collect(const Particles& p, NeighborList& list, PairForces& out, std::size_t begin,
+               std::size_t end) {
+    const std::uint32_t slots_begin = list.first[begin];
+    const std::uint32_t slots = list.first[end] - slots_begin;
+    mark_touching(p, list, slots_begin, slots);
+    forget_ended<with_rolling, conduct>(list, out, slots_begin, slots);
+    // Raw pointers: the byte arrays may alias anything, and the compiler would reload every
+    // vector's data pointer at each slot.
+    const std::uint32_t* row = list.first.data();
+    const std::uint8_t* now = touches.data() - slots_begin;
+    pair.resize(slots);
+    first.resize(end - begin + 1);
+    std::uint32_t* pairs = pair.data();
+    std::uint32_t found = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      first[i - begin] = found;
+      for (std::uint32_t slot = row[i]; slot < row[i + 1]; ++slot) {
+        pairs[found] = slot;
+        found += now[slot];
+      }
+    }
+    first[end - begin] = found;
+    for (std::vector<Vec3>* v : {&force, &lever, &shear}) v->resize(found);
+    if (with_rolling) rolling.resize(found);
+    heat.resize(conduct ? found : 0);
+    relative_overlap.resize(found);
+  }
+
+ private:
+  /// touches[s] = 1 if the pair in slot slots_begin + s is in contact: one vector loop over the
+  /// block's slots.
+  void mark_touching(const Particles& p, const NeighborList& list, std::uint32_t slots_begin,
+                     std::uint32_t slots) {
+    touches.resize(slots);
+    const std::uint32_t* owners = list.owner.data() + slots_begin;
+    const std::uint32_t* partners = list.partner.data() + slots_begin;
+#pragma GCC ivdep
+    for (std::uint32_t s = 0; s < slots; ++s) {
+      const std::uint32_t i = owners[s];
+      const std::uint32_t j = partners[s];
+      const double reach = p.radius[i] + p.radius[j];
+      touches[s] = norm2(p.position[i] - p.position[j]) < reach * reach ? 1 : 0;
+    }
+  }
+
+  /// Pairs that touched at the last evaluation and no longer do lose their history and forces.
+  template <bool with_rolling, bool conduct>
+  void forget_ended(NeighborList& list, PairForces& out, std::uint32_t slots_begin,
+                    std::uint32_t slots) const {
+    std::uint8_t* was = out.touching.data() + slots_begin;
+    for (std::uint32_t s = 0; s < slots; ++s) {
+      if (was[s] > touches[s]) {  // rare: the contact has just ended
+        const std::uint32_t slot = slots_begin + s;
+        list.shear[slot] = {};
+        const std::uint32_t at = list.partner_position[slot];
+        out.force[at] = out.lever[at] = {};
+        if (with_rolling) out.rolling[at] = {};
+        if (conduct) out.heat[at] = 0.0;
+      }
+      was[s] = touches[s];
+    }
+  }
+
+  std::vector<std::uint8_t> touches;  ///< per slot of the block
+};
+
+/// Evaluates the contacts `found` collected into its arrays (the new shear history included).
+template <class Model, bool conduct>
+void evaluate_contacts(const Particles& p, const ContactTable& table, double dt,
+                       const NeighborList& list, ConductanceModel conductance,
+                       BlockContacts& found) {
+  const std::uint32_t contacts = found.size();
+#pragma GCC ivdep
+  for (std::uint32_t c = 0; c < contacts; ++c) {
+    const std::uint32_t pair = found.pair[c];
+    const std::uint32_t i = list.owner[pair];
+    const std::uint32_t j = list.partner[pair];
+    Vec3 separation = p.position[i] - p.position[j];
+    const double ri = p.radius[i];
+    const double rj = p.radius[j];
+    const double reach = ri + rj;
+    const double distance = std::sqrt(norm2(separation));
+    const double mi = p.mass[i];
+    const double mj = p.mass[j];
+    // 1 / distance, R* = ri rj / reach and m* = mi mj / (mi + mj) from a single division.
+    const double reciprocal = 1.0 / (distance * reach * (mi + mj));
+    ContactKinematics q;
+    q.normal = separation * (reach * (mi + mj) * reciprocal);
+    q.overlap = reach - distance;
+    q.effective_radius = ri * rj * distance * (mi + mj) * reciprocal;
+    q.effective_mass = mi * mj * distance * reach * reciprocal;
+    q.relative_velocity = p.velocity[i] - p.velocity[j];
+    q.spin_sum = p.angular_velocity[i] * ri + p.angular_velocity[j] * rj;
+    q.relative_spin = p.angular_velocity[i] - p.angular_velocity[j];
+    const ContactCoefficients& k = table(p.material[i], p.material[j]);
+    Vec3 shear = list.shear[pair];
+    ContactForce f = Model::evaluate(k, q, dt, shear);
+    found.shear[c] = shear;
+    found.force[c] = f.force;
+    found.lever[c] = cross(q.normal, f.tangential);
+    if (Model::has_rolling) found.rolling[c] = f.rolling_torque;
+    if constexpr (conduct) {
+      const double g = pair_contact_length(conductance, ri, rj, distance, k.overlap_scale);
+      found.heat[c] = k.conductivity * g * (p.temperature[j] - p.temperature[i]);
+    }
+    found.relative_overlap[c] = q.overlap / std::min(ri, rj);
+  }
 }
 
-/// Evaluates every pair; returns the largest overlap relative to the smaller radius. `conductance`
-/// is only read when `conduct`.
+/// Stores the evaluated contacts for the partners' gather (history in the pair slots), and each
+/// particle of the block sums its weight and its own contacts in list order. Returns the largest
+/// relative overlap.
+template <bool with_rolling, bool conduct>
+double store_contacts(const Particles& p, const BlockContacts& found, std::size_t begin,
+                      std::size_t end, const Vec3& gravity, NeighborList& list, PairForces& out,
+                      double worst_overlap) {
+  for (std::size_t i = begin; i < end; ++i) {
+    Vec3 force = gravity * p.mass[i];
+    Vec3 lever{};
+    Vec3 rolling{};
+    double heat = 0.0;
+    for (std::uint32_t c = found.first[i - begin]; c < found.first[i - begin + 1]; ++c) {
+      const std::uint32_t pair = found.pair[c];
+      const std::uint32_t at = list.partner_position[pair];
+      list.shear[pair] = found.shear[c];
+      out.force[at] = found.force[c];
+      out.lever[at] = found.lever[c];
+      force += found.force[c];
+      lever += found.lever[c];
+      if (with_rolling) rolling += out.rolling[at] = found.rolling[c];
+      if (conduct) heat += out.heat[at] = found.heat[c];
+      worst_overlap = std::max(worst_overlap, found.relative_overlap[c]);
+    }
+    out.own_force[i] = force;
+    out.own_lever[i] = lever;
+    if (with_rolling) out.own_rolling[i] = rolling;
+    if (conduct) out.own_heat[i] = heat;
+  }
+  return worst_overlap;
+}
+
+/// Particles per block of the pair kernel: enough contacts for a long evaluation loop, few enough
+/// that the block's slots stay in the first-level cache until they are summed.
+constexpr std::size_t kPairBlock = 64;
+
+/// Evaluates every pair of the half list in blocks of particles; returns the largest overlap
+/// relative to the smaller radius. `conductance` is only read when `conduct`.
 template <class Model, bool conduct>
 double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, NeighborList& list,
-                      PairForces& out, ConductanceModel conductance) {
+                      PairForces& out, ConductanceModel conductance, const Vec3& gravity) {
+  constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
-  const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) \
-    reduction(max                                                        \
+  const std::size_t count = p.size();
+  const auto blocks = static_cast<std::int64_t>((count + kPairBlock - 1) / kPairBlock);
+#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) \
+    reduction(max                                                               \
               : worst_overlap)
-  for (std::int64_t signed_i = 0; signed_i < count; ++signed_i) {
-    const auto i = static_cast<std::size_t>(signed_i);
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    for (std::uint32_t pair = list.first[i]; pair < list.first[i + 1]; ++pair) {
-      const std::uint32_t j = list.partner[pair];
-      const Vec3 separation = xi - p.position[j];
-      const double reach = ri + p.radius[j];
-      const double distance_squared = norm2(separation);
-      if (distance_squared >= reach * reach) {
-        if (out.touching[pair]) {  // the contact has just ended
-          out.touching[pair] = 0;
-          list.shear[pair] = {};
-          out.force[pair] = out.lever[pair] = {};
-          if (Model::has_rolling) out.rolling[pair] = {};
-          if (conduct) out.heat[pair] = 0.0;
-        }
-        continue;
-      }
-      const double distance = std::sqrt(distance_squared);
-      const double rj = p.radius[j];
-      const double mi = p.mass[i];
-      const double mj = p.mass[j];
-      // 1 / distance, R* = ri rj / reach and m* = mi mj / (mi + mj) from a single division: the
-      // divider is the contact's bottleneck.
-      const double reciprocal = 1.0 / (distance * reach * (mi + mj));
-      ContactKinematics q;
-      q.normal = separation * (reach * (mi + mj) * reciprocal);
-      q.overlap = reach - distance;
-      q.effective_radius = ri * rj * distance * (mi + mj) * reciprocal;
-      q.effective_mass = mi * mj * distance * reach * reciprocal;
-      q.relative_velocity = p.velocity[i] - p.velocity[j];
-      q.spin_sum = p.angular_velocity[i] * ri + p.angular_velocity[j] * rj;
-      q.relative_spin = p.angular_velocity[i] - p.angular_velocity[j];
-      const ContactCoefficients& c = table(p.material[i], p.material[j]);
-      const ContactForce f = Model::evaluate(c, q, dt, list.shear[pair]);
-      out.touching[pair] = 1;
-      out.force[pair] = f.force;
-      out.lever[pair] = cross(q.normal, f.tangential);
-      if (Model::has_rolling) out.rolling[pair] = f.rolling_torque;
-      if constexpr (conduct) {
-        const double g = pair_contact_length(conductance, ri, rj, distance, c.overlap_scale);
-        out.heat[pair] = c.conductivity * g * (p.temperature[j] - p.temperature[i]);
-      }
-      worst_overlap = raise_worst_overlap(worst_overlap, q.overlap, std::min(ri, rj));
+  {
+    BlockContacts found;
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
+      const std::size_t end = std::min(begin + kPairBlock, count);
+      found.collect<with_rolling, conduct>(p, list, out, begin, end);
+      evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
+      worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list,
+                                                            out, worst_overlap);
     }
   }
   return worst_overlap;
 }
 
-/// Each particle sets its force to its weight plus the forces of its pairs (in a fixed order), its
-/// torque to the torques of its pairs and, with conduction, its heat flow to theirs.
+/// Each particle sets its force to its own sum minus the forces of the pairs where it is the
+/// partner (in a fixed order), its torque likewise and, with conduction, its heat flow.
 template <bool with_rolling, bool conduct>
-void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in,
-                  const Vec3& gravity) {
+void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
   const auto count = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
   for (std::int64_t signed_k = 0; signed_k < count; ++signed_k) {
     const auto k = static_cast<std::size_t>(signed_k);
-    Vec3 force = gravity * p.mass[k];
-    Vec3 lever{};
-    Vec3 rolling{};
-    double heat = 0.0;
-    for (std::uint32_t pair = list.first[k]; pair < list.first[k + 1]; ++pair) {
-      force += in.force[pair];
-      lever += in.lever[pair];
-      if (with_rolling) rolling += in.rolling[pair];
-      if (conduct) heat += in.heat[pair];
-    }
+    Vec3 force = in.own_force[k];
+    Vec3 lever = in.own_lever[k];
+    Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};
+    double heat = conduct ? in.own_heat[k] : 0.0;
     for (std::uint32_t s = list.as_partner_first[k]; s < list.as_partner_first[k + 1]; ++s) {
-      const std::uint32_t pair = list.as_partner_pair[s];
-      force -= in.force[pair];
-      lever += in.lever[pair];
-      if (with_rolling) rolling -= in.rolling[pair];
-      if (conduct) heat -= in.heat[pair];
+      force -= in.force[s];
+      lever += in.lever[s];
+      if (with_rolling) rolling -= in.rolling[s];
+      if (conduct) heat -= in.heat[s];
     }
     p.force[k] = force;
     p.torque[k] = lever * (-p.radius[k]) + rolling;

@@ -61,5 +61,10 @@ constexpr double norm2(const Vec3& a) {
 inline double norm(const Vec3& a) {
   return std::sqrt(norm2(a));
 }
+/// `condition ? a : b` component by component: a select the compiler can vectorize, where a
+/// choice between two aggregates becomes a branch.
+constexpr Vec3 select(bool condition, Vec3 a, Vec3 b) {
+  return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
+}
 
 }  // namespace dmls::engine

@@ -10,6 +10,12 @@
 //   k_t = 8 G* sqrt(R* d),    S_t = 8 G* sqrt(R* d),  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*)
 //   F_n = k_n d - gamma_n v_n, F_t = -(k_t s + gamma_t v_t), |F_t| <= mu |F_n|
 // where d is the overlap and s the shear displacement carried from step to step.
+//
+// The pair kernel evaluates several contacts at once in vector registers, which needs bodies
+// without branches (results are selected, not branched to), sub-models inlined (always_inline:
+// the loop is too large for GCC's heuristics) and Vec3 locals that are not `const` (GCC 12 keeps a
+// const aggregate filled through a return slot in memory, and an aggregate copy stops the
+// vectoriser).
 
 #include <cmath>
 #include <variant>
@@ -43,7 +49,8 @@ struct HertzNormal {
     double s = 0.0;
     double contact_root = 0.0;  ///< sqrt(R* d)
   };
-  static Stiffness stiffness(const ContactCoefficients& c, double overlap, double radius) {
+  [[gnu::always_inline]] static Stiffness stiffness(const ContactCoefficients& c, double overlap,
+                                                    double radius) {
     const double root = std::sqrt(radius * overlap);
     return {4.0 / 3.0 * c.effective_modulus * root, 2.0 * c.effective_modulus * root, root};
   }
@@ -53,10 +60,12 @@ struct HertzNormal {
 /// The tangential coefficient is the normal one times sqrt(S_t / S_n), a constant of the material
 /// pair (ContactCoefficients::tangential_damping_scale), which spares a square root per contact.
 struct HertzDamping {
-  static double coefficient(const ContactCoefficients& c, double s, double mass) {
+  [[gnu::always_inline]] static double coefficient(const ContactCoefficients& c, double s,
+                                                   double mass) {
     return -2.0 * std::sqrt(5.0 / 6.0) * c.beta * std::sqrt(s * mass);
   }
-  static double tangential(const ContactCoefficients& c, double normal_coefficient) {
+  [[gnu::always_inline]] static double tangential(const ContactCoefficients& c,
+                                                  double normal_coefficient) {
     return normal_coefficient * c.tangential_damping_scale;
   }
 };
@@ -70,37 +79,44 @@ struct HertzDamping {
 /// S_t = k_t for Mindlin, so the damping is Damping's tangential counterpart of the normal one.
 template <class Damping>
 struct MindlinHistoryTangential {
-  static Vec3 force(const ContactCoefficients& c, double contact_root, double normal_damping,
-                    const Vec3& slip_velocity, const Vec3& normal, double normal_force, double dt,
-                    Vec3& shear) {
+  [[gnu::always_inline]] static Vec3 force(const ContactCoefficients& c, double contact_root,
+                                           double normal_damping, const Vec3& slip_velocity,
+                                           const Vec3& normal, double normal_force, double dt,
+                                           Vec3& shear) {
     const double k = 8.0 * c.effective_shear_modulus * contact_root;
     const double gamma = Damping::tangential(c, normal_damping);
     shear += slip_velocity * dt;
     shear -= normal * dot(shear, normal);  // keep the spring in the current tangent plane
-    const Vec3 trial = -(shear * k + slip_velocity * gamma);
+    Vec3 trial = -(shear * k + slip_velocity * gamma);
     const double limit = c.friction * std::abs(normal_force);
     const double magnitude_squared = norm2(trial);
-    if (magnitude_squared <= limit * limit) return trial;
-    // One division for both the rescaling onto the cone and the spring that carries it.
+    const bool slides = magnitude_squared > limit * limit;
+    // One division for both the rescaling onto the cone and the spring that carries it. It is
+    // made whether or not the contact slides, and the results are selected: a branch-free body
+    // lets the pair kernel evaluate several contacts at once in vector registers.
     const double shrink = limit / (std::sqrt(magnitude_squared) * k);
-    shear = trial * (-shrink);
-    return trial * (shrink * k);
+    shear = select(slides, trial * (-shrink), shear);
+    return select(slides, trial * (shrink * k), trial);
   }
 };
 
 struct NoRolling {
   static constexpr bool enabled = false;
-  static Vec3 torque(const ContactCoefficients&, double, double, const Vec3&) { return {}; }
+  [[gnu::always_inline]] static Vec3 torque(const ContactCoefficients&, double, double,
+                                            const Vec3&) {
+    return {};
+  }
 };
 
 /// Constant directional torque (LIGGGHTS `rolling_friction cdt`): -mu_r |F_n,elastic| R* w/|w|.
 struct ConstantTorqueRolling {
   static constexpr bool enabled = true;
-  static Vec3 torque(const ContactCoefficients& c, double elastic_normal_force, double radius,
-                     const Vec3& relative_spin) {
+  [[gnu::always_inline]] static Vec3 torque(const ContactCoefficients& c,
+                                            double elastic_normal_force, double radius,
+                                            const Vec3& relative_spin) {
     const double spin = norm(relative_spin);
-    if (spin == 0.0) return {};
-    return relative_spin * (-c.rolling_friction * elastic_normal_force * radius / spin);
+    const double scale = -c.rolling_friction * elastic_normal_force * radius / spin;
+    return select(spin == 0.0, Vec3{}, relative_spin * scale);
   }
 };
 
@@ -108,18 +124,20 @@ template <class Normal, class Damping, class Tangential, class Rolling>
 struct GranularModel {
   static constexpr bool has_rolling = Rolling::enabled;
 
-  /// The force of one contact; updates its shear history.
-  static ContactForce evaluate(const ContactCoefficients& c, const ContactKinematics& q, double dt,
-                               Vec3& shear) {
+  /// The force of one contact; updates its shear history. Always inlined: it is the body of the
+  /// contact loops, and a call per contact would cost a fifth of a step.
+  [[gnu::always_inline]] static ContactForce evaluate(const ContactCoefficients& c,
+                                                      const ContactKinematics& q, double dt,
+                                                      Vec3& shear) {
     const auto stiffness = Normal::stiffness(c, q.overlap, q.effective_radius);
     const double gamma_n = Damping::coefficient(c, stiffness.s, q.effective_mass);
     const double approach = dot(q.relative_velocity, q.normal);
     const double elastic = stiffness.k * q.overlap;
     const double normal_force = elastic - gamma_n * approach;
-    const Vec3 tangential_velocity = q.relative_velocity - q.normal * approach;
-    const Vec3 slip = tangential_velocity + cross(q.normal, q.spin_sum);
-    const Vec3 tangential = Tangential::force(c, stiffness.contact_root, gamma_n, slip, q.normal,
-                                              normal_force, dt, shear);
+    Vec3 tangential_velocity = q.relative_velocity - q.normal * approach;
+    Vec3 slip = tangential_velocity + cross(q.normal, q.spin_sum);
+    Vec3 tangential = Tangential::force(c, stiffness.contact_root, gamma_n, slip, q.normal,
+                                        normal_force, dt, shear);
     return {q.normal * normal_force + tangential, tangential,
             Rolling::torque(c, elastic, q.effective_radius, q.relative_spin)};
   }

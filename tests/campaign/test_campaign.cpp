@@ -209,6 +209,9 @@ model = "kriging"
 objective = "temperature_cv"
 sense = "minimize"
 rounds = 1
+# The round must add its point however little the model expects to gain (on some beds the
+# optimum is on a bound and the expected improvement is tiny).
+improvement_tolerance = 0
 
 [[optimize.variable]]
 key = "laser.speed"

@@ -193,12 +193,16 @@ TEST_F(ReportOfACampaign, TheBestSoFarCountsOnlyPointsThatMeetTheConstraints) {
   const dmls::reports::CsvFile history =
       dmls::reports::CsvFile::read(store() / "plots" / "objective_history.csv");
   const dmls::reports::CsvFile results = dmls::reports::CsvFile::read(store() / "results.csv");
+  // The campaign's constraint, build_rate >= 50 mm^2/s, with its limit as the campaign converted
+  // it: the optimum lies on it, and 50e-6 written here differs from 50 * 1e-6 in the last bit.
+  const auto optimum = nlohmann::json::parse(slurp(store() / "optimum.json"));
+  const double limit = optimum["constraints"][0]["limit"];
+  EXPECT_NEAR(limit, 50e-6, 1e-15);
   double best = NAN;
   for (std::size_t r = 0; r < history.rows(); ++r) {
-    // The campaign's constraint: build_rate >= 50 mm^2/s.
     std::size_t row = 0;
     while (results.number(row, "id") != history.number(r, "id")) ++row;
-    const bool feasible = results.number(row, "build_rate") >= 50e-6;
+    const bool feasible = results.number(row, "build_rate") >= limit;
     EXPECT_EQ(history.number(r, "feasible"), feasible ? 1.0 : 0.0) << r;
     const double value = history.number(r, "temperature_cv");
     if (feasible && !(value >= best)) best = value;
