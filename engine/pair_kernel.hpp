@@ -238,7 +238,7 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
               : worst_overlap)
   {
     BlockContacts found;
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 4)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
       const std::size_t end = std::min(begin + kPairBlock, count);
