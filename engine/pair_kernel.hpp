@@ -233,9 +233,11 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
   double worst_overlap = 0.0;
   const std::size_t count = p.size();
   const auto blocks = static_cast<std::int64_t>((count + kPairBlock - 1) / kPairBlock);
-#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) \
-    reduction(max                                                               \
-              : worst_overlap)
+  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  // Blocks are handed out a few at a time: the work per block varies across the bed (and the
+  // cores of a virtual machine need not run at one speed); each block is still written by one
+  // iteration, so the results do not depend on who ran it.
+#pragma omp parallel if (parallel) reduction(max : worst_overlap)
   {
     BlockContacts found;
 #pragma omp for schedule(dynamic, 4)
@@ -256,7 +258,7 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
 template <bool with_rolling, bool conduct>
 void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
   const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+#pragma omp parallel for schedule(dynamic, 1024) if (count >= kMinParallelLoop)
   for (std::int64_t signed_k = 0; signed_k < count; ++signed_k) {
     const auto k = static_cast<std::size_t>(signed_k);
     Vec3 force = in.own_force[k];

@@ -18,6 +18,11 @@ namespace dmls::validation {
 namespace {
 
 constexpr double kBead = 4e-3;
+/// Beverloo's constants for spheres in the middle of the published ranges, and how far one
+/// outlet's flow may stray from the law with them (the fit of C and k is the test proper).
+constexpr double kTypicalC = 0.58;
+constexpr double kTypicalK = 1.5;
+constexpr double kFlowTolerance = 0.10;
 constexpr double kForever = std::numeric_limits<double>::infinity();
 
 struct SiloRun {
@@ -51,8 +56,10 @@ SiloRun discharge_silo(double outlet, double silo_radius, std::size_t beads) {
   s.fill_low = {-half, -half, 0.5 * kBead};
   s.fill_high = {half, half, height};
   s.time_step = 3.5e-5;  // 15 % of the Rayleigh time
-  s.settle_time = 0.25;
-  s.max_discharge_time = 3.0;
+  // The fall from the top of the pour, then time to come to rest.
+  s.settle_time = std::sqrt(2.0 * height / 9.81) + 0.2;
+  s.max_discharge_time = 30.0;
+  s.stall_time = 1.0;   // a clogged outlet
   s.stop_percent = 65;  // the steady rate is measured between 15 % and 60 %
   const DischargeResult r = run_discharge(s);
   const double volume = std::numbers::pi * silo_radius * silo_radius * r.fill_height;
@@ -64,11 +71,15 @@ SiloRun discharge_silo(double outlet, double silo_radius, std::size_t beads) {
 ValidationReport beverloo_case(Size size) {
   ValidationReport report{"beverloo", {}, 0.0};
   const bool full = size == Size::full;
-  // Outlets of 5 to 8 bead diameters: smaller ones clog intermittently.
+  // Outlets from 5 bead diameters (smaller ones clog intermittently); the silo stays wider than
+  // 2.5 outlets, and the fill deeper than 1.2 silo diameters, so that neither the wall nor the
+  // falling surface changes the flow (Nedderman 1992; Mankoc et al. 2007). A wide range of
+  // outlets keeps the two-parameter fit well conditioned: over 5-7 d, flows within 3 % of
+  // Beverloo's (C 0.58, k 1.5) gave C 0.51, k 1.3.
   const std::vector<double> ratios =
-      full ? std::vector<double>{5.0, 6.0, 7.0, 8.0} : std::vector<double>{5.0, 6.5, 8.0};
-  const double silo_radius = full ? 14 * kBead : 10 * kBead;
-  const std::size_t beads = full ? 12000 : 4000;
+      full ? std::vector<double>{5.0, 6.0, 7.0, 8.0, 9.0} : std::vector<double>{5.0, 6.0, 7.0};
+  const double silo_radius = full ? 12 * kBead : 10 * kBead;
+  const std::size_t beads = full ? 16000 : 10000;
   std::vector<SiloRun> runs;
   for (const double ratio : ratios)
     runs.push_back(discharge_silo(ratio * kBead, silo_radius, beads));
@@ -81,9 +92,13 @@ ValidationReport beverloo_case(Size size) {
     sxx += r.outlet * r.outlet;
     sxy += r.outlet * y;
     rho += r.bulk_density / static_cast<double>(runs.size());
-    report.rows.push_back(interval_row(fmt::format("flow rate, D0 = {:g} d", r.outlet / kBead),
-                                       r.flow_rate, 0.0, std::numeric_limits<double>::max(), "kg/s",
-                                       fmt::format("bulk density {:.0f} kg/m3", r.bulk_density)));
+    // Each outlet against the law with the usual constants, at the fill's own bulk density.
+    const double law =
+        kTypicalC * r.bulk_density * std::sqrt(9.81) * std::pow(r.outlet - kTypicalK * kBead, 2.5);
+    report.rows.push_back({fmt::format("flow rate, D0 = {:g} d", r.outlet / kBead), r.flow_rate,
+                           law, kFlowTolerance * law, "kg/s",
+                           fmt::format("Beverloo, C {} k {}, bulk density {:.0f} kg/m3", kTypicalC,
+                                       kTypicalK, r.bulk_density)});
   }
   const double n = static_cast<double>(runs.size());
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
