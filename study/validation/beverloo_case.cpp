@@ -57,7 +57,7 @@ SiloRun discharge_silo(double outlet, double silo_radius, std::size_t beads) {
   s.fill_high = {half, half, height};
   s.time_step = 3.5e-5;  // 15 % of the Rayleigh time
   // The fall from the top of the pour, then time to come to rest.
-  s.settle_time = std::sqrt(2.0 * height / 9.81) + 0.2;
+  s.settle_time = fall_time(height) + 0.2;
   s.max_discharge_time = 30.0;
   s.stall_time = 1.0;   // a clogged outlet
   s.stop_percent = 65;  // the steady rate is measured between 15 % and 60 %
@@ -93,8 +93,8 @@ ValidationReport beverloo_case(Size size) {
     sxy += r.outlet * y;
     rho += r.bulk_density / static_cast<double>(runs.size());
     // Each outlet against the law with the usual constants, at the fill's own bulk density.
-    const double law =
-        kTypicalC * r.bulk_density * std::sqrt(9.81) * std::pow(r.outlet - kTypicalK * kBead, 2.5);
+    const double law = kTypicalC * r.bulk_density * std::sqrt(kDischargeGravity) *
+                       std::pow(r.outlet - kTypicalK * kBead, 2.5);
     report.rows.push_back({fmt::format("flow rate, D0 = {:g} d", r.outlet / kBead), r.flow_rate,
                            law, kFlowTolerance * law, "kg/s",
                            fmt::format("Beverloo, C {} k {}, bulk density {:.0f} kg/m3", kTypicalC,
@@ -103,7 +103,7 @@ ValidationReport beverloo_case(Size size) {
   const double n = static_cast<double>(runs.size());
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   const double intercept = (sy - slope * sx) / n;
-  const double c = std::pow(slope, 2.5) / (rho * std::sqrt(9.81));
+  const double c = std::pow(slope, 2.5) / (rho * std::sqrt(kDischargeGravity));
   const double k = -intercept / slope / kBead;
   report.rows.push_back(interval_row("Beverloo C", c, 0.55, 0.65, "1", "published 0.55-0.65"));
   report.rows.push_back(interval_row("Beverloo k", k, 1.3, 2.0, "1", "published 1.3-2"));

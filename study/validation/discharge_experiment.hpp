@@ -3,6 +3,7 @@
 // gate, record the discharged mass over time. The building block of the Beverloo and hopper
 // validations.
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -10,6 +11,14 @@
 #include "engine/walls/wall.hpp"
 
 namespace dmls::validation {
+
+/// m/s^2, as the engine's default gravity (DemSettings).
+constexpr double kDischargeGravity = 9.81;
+
+/// s for a bead to fall `height` from rest: the settling of a loose pour starts with it.
+inline double fall_time(double height) {
+  return std::sqrt(2.0 * height / kDischargeGravity);
+}
 
 struct DischargeSetup {
   engine::Material material;

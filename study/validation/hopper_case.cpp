@@ -94,7 +94,7 @@ DischargeResult discharge(const HopperGeometry& g, double modulus) {
   s.outlet_height = 0.0;
   s.time_step = rayleigh_step(s.material);
   // The highest beads fall about the column's height; then the bed comes to rest.
-  s.settle_time = std::sqrt(2.0 * column / 9.81) + 0.5;
+  s.settle_time = fall_time(column) + 0.5;
   s.max_discharge_time =
       3.0 * kExperimentTime * static_cast<double>(g.beads) / static_cast<double>(kExperimentBeads);
   s.stall_time = 1.0;
