@@ -11,7 +11,9 @@
 // k = 1.5 and rho_b = 0.6 rho: 1.09 kg/s = 14,000 beads of 12 mm in 29.3 s). A flat bottom keeps
 // a heap at rest in the corners; the flow rate is the steady one (15 % to 60 % of the beads out)
 // and the discharge time that until 95 % of the beads that leave have left. Neither may depend on
-// the softened modulus: both are measured at two moduli.
+// the softened modulus: both are measured at two moduli, each as the mean of several pours
+// (seeds), since one discharge's steady rate scatters by about 4 % from pour to pour at reduced
+// size (five seeds: 1.12-1.24 kg/s at 5 MPa, and the same mean, 1.17 kg/s, at 20 and 50 MPa).
 //
 // Reduced size: 2,000 beads in a bin of 150 mm sides (still wider than 2.5 outlets, Beverloo's
 // condition for the bin not to matter): the outlet, not the fill, sets the flow.
@@ -21,6 +23,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "validation/case_materials.hpp"
@@ -74,8 +77,9 @@ std::vector<engine::Wall> floor_with_outlet(double side) {
 
 /// The bin: four side planes and the floor; the beads are poured loosely (solid fraction 0.25)
 /// and settle behind the gate before it opens.
-DischargeResult discharge(const HopperGeometry& g, double modulus) {
+DischargeResult discharge(const HopperGeometry& g, double modulus, std::uint64_t seed) {
   DischargeSetup s;
+  s.seed = seed;
   s.material = glass_beads(0.62, 0.3, 0.0, modulus);
   s.material.density = kDensity;
   s.diameter = kBead;
@@ -109,6 +113,28 @@ double main_discharge_time(const DischargeResult& r) {
   return r.times[static_cast<std::size_t>(std::ceil(0.95 * count)) - 1];
 }
 
+/// Means over pours of one modulus.
+struct PourMeans {
+  double flow_rate = 0.0;
+  double discharge_time = 0.0;
+  double discharged_share = 0.0;
+  std::string flow_rates;  ///< each pour's, for the report
+};
+
+PourMeans discharge_pours(const HopperGeometry& g, double modulus,
+                          const std::vector<std::uint64_t>& seeds) {
+  PourMeans m;
+  const auto n = static_cast<double>(seeds.size());
+  for (const std::uint64_t seed : seeds) {
+    const DischargeResult r = discharge(g, modulus, seed);
+    m.flow_rate += r.flow_rate / n;
+    m.discharge_time += main_discharge_time(r) / n;
+    m.discharged_share += r.discharged_mass / r.total_mass / n;
+    m.flow_rates += fmt::format("{}{:.3f}", m.flow_rates.empty() ? "" : ", ", r.flow_rate);
+  }
+  return m;
+}
+
 }  // namespace
 
 ValidationReport hopper_case(Size size) {
@@ -119,29 +145,31 @@ ValidationReport hopper_case(Size size) {
       static_cast<double>(kExperimentBeads) * bead_mass() / kExperimentTime;
   const double soft = 5e6;
   const double stiffer = 20e6;
-  const DischargeResult a = discharge(g, soft);
-  const DischargeResult b = discharge(g, stiffer);
-  const std::string beads = fmt::format("{} beads of {:g} mm; {:.0f} % discharged", g.beads,
-                                        kBead * 1e3, 100.0 * a.discharged_mass / a.total_mass);
-  report.rows.push_back(relative_row(
-      "steady flow rate, 5 MPa", a.flow_rate, experiment_rate, 0.15, "kg/s",
-      fmt::format("experiment: {} beads in {} s; {}", kExperimentBeads, kExperimentTime, beads)));
+  // Four pours of 2,000 beads, or two of 14,000 (each of those holds 6,300 beads in its steady
+  // window against 900), make the mean rate good to about 2 %.
+  const std::vector<std::uint64_t> seeds =
+      full ? std::vector<std::uint64_t>{3, 4} : std::vector<std::uint64_t>{3, 4, 5, 6};
+  const PourMeans a = discharge_pours(g, soft, seeds);
+  const PourMeans b = discharge_pours(g, stiffer, seeds);
+  const std::string pours =
+      fmt::format("mean of {} pours of {} beads of {:g} mm", seeds.size(), g.beads, kBead * 1e3);
+  report.rows.push_back(
+      relative_row("steady flow rate, 5 MPa", a.flow_rate, experiment_rate, 0.15, "kg/s",
+                   fmt::format("experiment: {} beads in {} s; {} ({} kg/s); {:.0f} % discharged",
+                               kExperimentBeads, kExperimentTime, pours, a.flow_rates,
+                               100.0 * a.discharged_share)));
   if (full) {
-    report.rows.push_back(relative_row("discharge time, 5 MPa", main_discharge_time(a),
-                                       kExperimentTime, 0.15, "s",
+    report.rows.push_back(relative_row("discharge time, 5 MPa", a.discharge_time, kExperimentTime,
+                                       0.15, "s",
                                        "experiment 29.3 s; until 95 % of what leaves has left"));
   }
-  // The steady window of the reduced case holds 900 beads: its rate fluctuates by a few per cent
-  // from run to run, so the reduced check of the modulus allows 8 %, the full one 5 %.
-  report.rows.push_back(relative_row("steady flow rate 20 MPa / 5 MPa", b.flow_rate / a.flow_rate,
-                                     1.0, full ? 0.05 : 0.08, "1",
-                                     "the softened modulus must not matter"));
+  report.rows.push_back(relative_row(
+      "steady flow rate 20 MPa / 5 MPa", b.flow_rate / a.flow_rate, 1.0, 0.05, "1",
+      fmt::format("the softened modulus must not matter; 20 MPa: {} kg/s", b.flow_rates)));
   if (full) {
-    report.rows.push_back(relative_row("discharge time 20 MPa / 5 MPa",
-                                       main_discharge_time(b) / main_discharge_time(a), 1.0, 0.05,
-                                       "1",
-                                       fmt::format("{:.2f} s at 20 MPa; steady rate {:.3f} kg/s",
-                                                   main_discharge_time(b), b.flow_rate)));
+    report.rows.push_back(relative_row(
+        "discharge time 20 MPa / 5 MPa", b.discharge_time / a.discharge_time, 1.0, 0.05, "1",
+        fmt::format("{:.2f} s at 20 MPa; steady rate {:.3f} kg/s", b.discharge_time, b.flow_rate)));
   }
   return report;
 }
