@@ -8,7 +8,6 @@
 
 #include "engine/cell_grid.hpp"
 #include "engine/parallel.hpp"
-#include "engine/wall_kernel.hpp"
 
 namespace dmls::engine {
 
@@ -135,16 +134,44 @@ void DemSystem::compute_forces() {
 template <class Model, bool conduct>
 void DemSystem::run_kernels() {
   Particles& p = particles_;
-  worst_overlap_ =
-      evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
-                                     settings_.conductance.model, settings_.gravity);
-  gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_);
-  add_wall_forces<Model, conduct>();
+  wall_flows_.resize(walls_.size());
+  std::size_t wall_work = 0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!walls_[w].active(time_)) continue;
+    wall_work += wall_candidates_[w].size();
+    if (conduct && walls_[w].temperature) wall_flows_[w].resize(wall_candidates_[w].size());
+  }
+  double worst = 0.0;
+  bool exhausted = false;
+  const bool parallel = static_cast<std::int64_t>(p.size() + wall_work) >= kMinParallelLoop;
+  // One team runs the pair, gather and wall kernels: their worksharing loops meet at barriers,
+  // and the threads are woken once per evaluation instead of once per kernel and wall.
+#pragma omp parallel if (parallel) reduction(max : worst) reduction(|| : exhausted)
+  {
+    worst = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
+                                           settings_.conductance.model, settings_.gravity);
+    gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_);
+    const WallKernelResult walls = add_wall_forces<Model, conduct>();
+    worst = std::max(worst, walls.worst_overlap);
+    exhausted = walls.slots_exhausted;
+  }
+  if (exhausted) {
+    throw SimulationError(
+        "a particle touches more wall features at once than the engine "
+        "tracks; the wall geometry is probably degenerate");
+  }
+  worst_overlap_ = worst;
+  wall_heat_flow_ = 0.0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (conduct && walls_[w].active(time_) && walls_[w].temperature)
+      wall_heat_flow_ += deterministic_sum(wall_flows_[w]);
+  }
+  wall_history_.finish_step();
 }
 
 template <class Model, bool conduct>
-void DemSystem::add_wall_forces() {
-  wall_heat_flow_ = 0.0;
+WallKernelResult DemSystem::add_wall_forces() {
+  WallKernelResult total;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     if (!wall.active(time_)) continue;
@@ -155,25 +182,19 @@ void DemSystem::add_wall_forces() {
                                     wall.material};
       if constexpr (conduct) {
         if (wall.temperature) {
-          wall_flow_.resize(candidates.size());
-          const WallConduction heat{*wall.temperature, settings_.conductance.model, &wall_flow_};
-          const WallKernelResult r = engine::add_wall_forces<Model, true>(
-              particles_, table_, settings_.time_step, view, candidates, wall_history_, heat);
-          wall_heat_flow_ += deterministic_sum(wall_flow_);
-          return r;
+          const WallConduction heat{*wall.temperature, settings_.conductance.model,
+                                    &wall_flows_[w]};
+          return engine::add_wall_forces<Model, true>(particles_, table_, settings_.time_step, view,
+                                                      candidates, wall_history_, heat);
         }
       }
       return engine::add_wall_forces<Model, false>(particles_, table_, settings_.time_step, view,
                                                    candidates, wall_history_, {});
     });
-    if (result.slots_exhausted) {
-      throw SimulationError(
-          "a particle touches more wall features at once than the engine "
-          "tracks; the wall geometry is probably degenerate");
-    }
-    worst_overlap_ = std::max(worst_overlap_, result.worst_overlap);
+    total.slots_exhausted = total.slots_exhausted || result.slots_exhausted;
+    total.worst_overlap = std::max(total.worst_overlap, result.worst_overlap);
   }
-  wall_history_.finish_step();
+  return total;
 }
 
 bool DemSystem::walls_moved_half_skin() const {

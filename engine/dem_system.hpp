@@ -35,6 +35,7 @@
 #include "engine/thermal/heat_ledger.hpp"
 #include "engine/thermal/particle_heat.hpp"
 #include "engine/wall_contacts.hpp"
+#include "engine/wall_kernel.hpp"
 #include "engine/walls/wall.hpp"
 
 namespace dmls::engine {
@@ -155,8 +156,10 @@ class DemSystem {
   void build_lists(const std::vector<std::int64_t>& slots);
   void require_material(std::int32_t material, const char* owner) const;
   void find_wall_candidates();
+  /// The wall kernels, called by every thread of run_kernels' team; the result covers the
+  /// calling thread's share.
   template <class Model, bool conduct>
-  void add_wall_forces();
+  WallKernelResult add_wall_forces();
   bool walls_moved_half_skin() const;
   void add_wall_energy(EnergyBudget& e) const;
   std::vector<std::int64_t> remove_departed();
@@ -178,8 +181,9 @@ class DemSystem {
   std::optional<ParticleHeat> heat_;  ///< with conduction only
   HeatLedger ledger_;
   double opening_enthalpy_ = 0.0;
-  double wall_heat_flow_ = 0.0;    ///< W into the particles from walls, last force evaluation
-  std::vector<double> wall_flow_;  ///< per wall candidate, scratch of the wall kernel
+  double wall_heat_flow_ = 0.0;  ///< W into the particles from walls, last force evaluation
+  /// Per wall at a fixed temperature, per candidate: W into the particle, last evaluation.
+  std::vector<std::vector<double>> wall_flows_;
   double worst_overlap_ = 0.0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;

@@ -225,7 +225,9 @@ double store_contacts(const Particles& p, const BlockContacts& found, std::size_
 constexpr std::size_t kPairBlock = 64;
 
 /// Evaluates every pair of the half list in blocks of particles; returns the largest overlap
-/// relative to the smaller radius. `conductance` is only read when `conduct`.
+/// relative to the smaller radius among the blocks the calling thread ran. `conductance` is only
+/// read when `conduct`. Called by every thread of a team, which share the blocks (a worksharing
+/// loop, ending in a barrier), or by one thread alone.
 template <class Model, bool conduct>
 double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, NeighborList& list,
                       PairForces& out, ConductanceModel conductance, const Vec3& gravity) {
@@ -233,32 +235,29 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
   double worst_overlap = 0.0;
   const std::size_t count = p.size();
   const auto blocks = static_cast<std::int64_t>((count + kPairBlock - 1) / kPairBlock);
-  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  BlockContacts found;
   // Blocks are handed out a few at a time: the work per block varies across the bed (and the
   // cores of a virtual machine need not run at one speed); each block is still written by one
   // iteration, so the results do not depend on who ran it.
-#pragma omp parallel if (parallel) reduction(max : worst_overlap)
-  {
-    BlockContacts found;
 #pragma omp for schedule(dynamic, 4)
-    for (std::int64_t b = 0; b < blocks; ++b) {
-      const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
-      const std::size_t end = std::min(begin + kPairBlock, count);
-      found.collect<with_rolling, conduct>(p, list, out, begin, end);
-      evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
-      worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list,
-                                                            out, worst_overlap);
-    }
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
+    const std::size_t end = std::min(begin + kPairBlock, count);
+    found.collect<with_rolling, conduct>(p, list, out, begin, end);
+    evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
+    worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list, out,
+                                                          worst_overlap);
   }
   return worst_overlap;
 }
 
 /// Each particle sets its force to its own sum minus the forces of the pairs where it is the
-/// partner (in a fixed order), its torque likewise and, with conduction, its heat flow.
+/// partner (in a fixed order), its torque likewise and, with conduction, its heat flow. Called
+/// like evaluate_pairs, after it.
 template <bool with_rolling, bool conduct>
 void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
   const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(dynamic, 1024) if (count >= kMinParallelLoop)
+#pragma omp for schedule(dynamic, 1024)
   for (std::int64_t signed_k = 0; signed_k < count; ++signed_k) {
     const auto k = static_cast<std::size_t>(signed_k);
     Vec3 force = in.own_force[k];

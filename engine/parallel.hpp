@@ -10,8 +10,6 @@
 namespace dmls::engine {
 
 constexpr std::int64_t kMinParallelLoop = 2048;
-/// Wall kernels visit only the particles near a wall, but each visit costs a contact evaluation.
-constexpr std::int64_t kMinParallelWallLoop = 256;
 
 /// The sum of `values` in an order fixed by the data alone: fixed-size blocks summed in
 /// parallel, then the block sums in order. An OpenMP reduction would add in an order that depends

@@ -14,22 +14,6 @@ void WallContacts::resize(std::size_t particles) {
   current_count_.assign(particles, 0);
 }
 
-Vec3 WallContacts::previous(std::size_t i, std::uint64_t contact_key) const {
-  const std::size_t base = i * kSlots;
-  for (std::size_t s = 0; s < previous_count_[i]; ++s) {
-    if (previous_key_[base + s] == contact_key) return previous_shear_[base + s];
-  }
-  return {};
-}
-
-bool WallContacts::record(std::size_t i, std::uint64_t contact_key, const Vec3& shear) {
-  if (current_count_[i] == kSlots) return false;
-  const std::size_t slot = i * kSlots + current_count_[i]++;
-  current_key_[slot] = contact_key;
-  current_shear_[slot] = shear;
-  return true;
-}
-
 void WallContacts::finish_step() {
   previous_key_.swap(current_key_);
   previous_shear_.swap(current_shear_);

@@ -23,10 +23,23 @@ class WallContacts {
   }
 
   void resize(std::size_t particles);
-  /// The shear of the previous step's contact `contact_key` of particle i, or zero.
-  Vec3 previous(std::size_t i, std::uint64_t contact_key) const;
+  /// The shear of the previous step's contact `contact_key` of particle i, or zero. Inline: the
+  /// wall kernel calls it for every touch.
+  Vec3 previous(std::size_t i, std::uint64_t contact_key) const {
+    const std::size_t base = i * kSlots;
+    for (std::size_t s = 0; s < previous_count_[i]; ++s) {
+      if (previous_key_[base + s] == contact_key) return previous_shear_[base + s];
+    }
+    return {};
+  }
   /// Records this step's contact of particle i; false when all slots are used.
-  bool record(std::size_t i, std::uint64_t contact_key, const Vec3& shear);
+  bool record(std::size_t i, std::uint64_t contact_key, const Vec3& shear) {
+    if (current_count_[i] == kSlots) return false;
+    const std::size_t slot = i * kSlots + current_count_[i]++;
+    current_key_[slot] = contact_key;
+    current_shear_[slot] = shear;
+    return true;
+  }
   /// Makes this step's contacts the previous ones and starts an empty step.
   void finish_step();
   /// Keeps particle slots as `previous_slot` says (new index -> old index, -1: new particle).

@@ -46,7 +46,9 @@ struct WallConduction {
 
 /// Adds the forces of one wall to the particles in `candidates` (those that were within reach
 /// of it when the neighbour lists were built; each listed once), and with `conduct` its heat flows
-/// to their Particles::heat_flow. `heat` is only read when `conduct`.
+/// to their Particles::heat_flow. `heat` is only read when `conduct`. Called by every thread of a
+/// team, which share the candidates (a worksharing loop, ending in a barrier), or by one thread
+/// alone; the result covers the calling thread's candidates.
 template <class Model, bool conduct, class Geometry>
 WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double dt,
                                  const WallView<Geometry>& wall,
@@ -56,9 +58,7 @@ WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double
   bool exhausted = false;
   const Geometry& g = wall.geometry;
   const auto count = static_cast<std::int64_t>(candidates.size());
-  // clang-format off
-#pragma omp parallel for schedule(static) if (count >= kMinParallelWallLoop) reduction(max : worst) reduction(|| : exhausted)
-  // clang-format on
+#pragma omp for schedule(static)
   for (std::int64_t c = 0; c < count; ++c) {
     const std::size_t i = candidates[static_cast<std::size_t>(c)];
     const double r = p.radius[i];
