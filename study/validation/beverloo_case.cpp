@@ -59,8 +59,12 @@ SiloRun discharge_silo(double outlet, double silo_radius, std::size_t beads) {
   // The fall from the top of the pour, then time to come to rest.
   s.settle_time = fall_time(height) + 0.2;
   s.max_discharge_time = 30.0;
-  s.stall_time = 1.0;   // a clogged outlet
-  s.stop_percent = 65;  // the steady rate is measured between 15 % and 60 %
+  s.stall_time = 1.0;  // a clogged outlet
+  // The rate is measured while the first 10-40 % of the beads leave, so the fill stays deeper
+  // than 0.7 silo diameters throughout; then the run stops.
+  s.steady_from_percent = 10;
+  s.steady_to_percent = 40;
+  s.stop_percent = 45;
   const DischargeResult r = run_discharge(s);
   const double volume = std::numbers::pi * silo_radius * silo_radius * r.fill_height;
   return {outlet, r.flow_rate, r.total_mass / volume};
@@ -72,14 +76,14 @@ ValidationReport beverloo_case(Size size) {
   ValidationReport report{"beverloo", {}, 0.0};
   const bool full = size == Size::full;
   // Outlets from 5 bead diameters (smaller ones clog intermittently); the silo stays wider than
-  // 2.5 outlets, and the fill deeper than 1.2 silo diameters, so that neither the wall nor the
-  // falling surface changes the flow (Nedderman 1992; Mankoc et al. 2007). A wide range of
-  // outlets keeps the two-parameter fit well conditioned: over 5-7 d, flows within 3 % of
-  // Beverloo's (C 0.58, k 1.5) gave C 0.51, k 1.3.
+  // 2.5 outlets (3.5 at full size), and the fill deeper than 1.2 silo diameters, so that neither
+  // the wall nor the falling surface changes the flow (Nedderman 1992; Mankoc et al. 2007). A
+  // wide range of outlets keeps the two-parameter fit well conditioned: over 5-7 d, flows within
+  // 3 % of Beverloo's (C 0.58, k 1.5) gave C 0.51, k 1.3.
   const std::vector<double> ratios =
-      full ? std::vector<double>{5.0, 6.0, 7.0, 8.0, 9.0} : std::vector<double>{5.0, 6.0, 7.0};
-  const double silo_radius = full ? 12 * kBead : 10 * kBead;
-  const std::size_t beads = full ? 16000 : 10000;
+      full ? std::vector<double>{6.0, 7.5, 9.0} : std::vector<double>{5.0, 6.0, 7.0};
+  const double silo_radius = full ? 16 * kBead : 10 * kBead;
+  const std::size_t beads = full ? 36000 : 10000;
   std::vector<SiloRun> runs;
   for (const double ratio : ratios)
     runs.push_back(discharge_silo(ratio * kBead, silo_radius, beads));

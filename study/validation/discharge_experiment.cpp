@@ -14,9 +14,10 @@ namespace dmls::validation {
 namespace {
 
 /// Least-squares slope of mass(t) over the departures between two mass fractions.
-double steady_flow_rate(const std::vector<double>& times, std::size_t poured, double bead_mass) {
-  const std::size_t begin = poured * 15 / 100;
-  const std::size_t end = std::min(times.size(), poured * 60 / 100);
+double steady_flow_rate(const std::vector<double>& times, std::size_t poured, double bead_mass,
+                        const DischargeSetup& s) {
+  const std::size_t begin = poured * s.steady_from_percent / 100;
+  const std::size_t end = std::min(times.size(), poured * s.steady_to_percent / 100);
   if (end < begin + 10) throw std::runtime_error("too few beads left the container to measure");
   double st = 0, sm = 0, stt = 0, stm = 0;
   const double n = static_cast<double>(end - begin);
@@ -77,7 +78,7 @@ DischargeResult run_discharge(const DischargeSetup& s) {
   std::sort(result.times.begin(), result.times.end());
   result.flow_end = result.times.empty() ? 0.0 : result.times.back();
   result.discharged_mass = bead_mass * static_cast<double>(result.times.size());
-  result.flow_rate = steady_flow_rate(result.times, poured, bead_mass);
+  result.flow_rate = steady_flow_rate(result.times, poured, bead_mass, s);
   const std::size_t last = poured * 99 / 100;
   result.discharge_time = result.times.size() >= last ? result.times[last - 1]
                                                       : std::numeric_limits<double>::infinity();

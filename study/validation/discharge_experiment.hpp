@@ -33,6 +33,8 @@ struct DischargeSetup {
   double settle_time = 0.3;          ///< s
   double max_discharge_time = 10.0;  ///< s after opening
   std::size_t stop_percent = 99;     ///< stop once this share of the beads has left
+  /// The steady flow rate is measured while this share of the beads leaves, in per cent.
+  std::size_t steady_from_percent = 15, steady_to_percent = 60;
   /// Stop once no bead has left for this long (s): a flat-bottomed bin keeps a heap at rest.
   double stall_time = std::numeric_limits<double>::infinity();
   std::uint64_t seed = 3;
@@ -41,7 +43,7 @@ struct DischargeSetup {
 struct DischargeResult {
   double total_mass = 0.0;       ///< kg poured
   double fill_height = 0.0;      ///< top of the settled fill (98th percentile of the beads), m
-  double flow_rate = 0.0;        ///< kg/s, steady part (15 % to 60 % of the mass discharged)
+  double flow_rate = 0.0;        ///< kg/s, steady part (DischargeSetup::steady_*_percent)
   double discharge_time = 0.0;   ///< s from opening until 99 % of the mass has left (inf if not)
   double flow_end = 0.0;         ///< s from opening until the last bead left
   double discharged_mass = 0.0;  ///< kg
