@@ -236,10 +236,13 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
   const std::size_t count = p.size();
   const auto blocks = static_cast<std::int64_t>((count + kPairBlock - 1) / kPairBlock);
   BlockContacts found;
-  // Blocks are handed out a few at a time: the work per block varies across the bed (and the
-  // cores of a virtual machine need not run at one speed); each block is still written by one
-  // iteration, so the results do not depend on who ran it.
-#pragma omp for schedule(dynamic, 4)
+  // Blocks are handed out in shrinking runs (guided): the work per block varies across the bed and
+  // the cores of a virtual machine need not run at one speed, so fixed halves leave one thread
+  // waiting; but a block also writes the partner slots of particles in the next blocks, and
+  // small runs handed out in turn (dynamic, 4 blocks) put the two threads on neighbouring blocks
+  // all the time, sharing cache lines (docs/performance.md). Each block is still written by one
+  // iteration: results do not depend on who ran it.
+#pragma omp for schedule(guided, 4)
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
     const std::size_t end = std::min(begin + kPairBlock, count);
