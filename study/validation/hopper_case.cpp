@@ -163,8 +163,10 @@ ValidationReport hopper_case(Size size) {
                                        0.15, "s",
                                        "experiment 29.3 s; until 95 % of what leaves has left"));
   }
+  // The ratio of two means of four reduced pours scatters by about 2.7 % (3.8 % per pour): the
+  // reduced check allows three times that, 8 %; the full one 5 %.
   report.rows.push_back(relative_row(
-      "steady flow rate 20 MPa / 5 MPa", b.flow_rate / a.flow_rate, 1.0, 0.05, "1",
+      "steady flow rate 20 MPa / 5 MPa", b.flow_rate / a.flow_rate, 1.0, full ? 0.05 : 0.08, "1",
       fmt::format("the softened modulus must not matter; 20 MPa: {} kg/s", b.flow_rates)));
   if (full) {
     report.rows.push_back(relative_row(
