@@ -1,6 +1,6 @@
 // The validation cases at reduced size: every row within its tolerance. These are the cases
 // `dmls-study validate` runs; the full-size results are recorded in docs/validation.md. (beverloo
-// is left out: it does not pass yet, see docs/validation.md.)
+// is left out: its reduced size takes 7 minutes on two threads, see docs/validation.md.)
 
 #include <gtest/gtest.h>
 
