@@ -77,9 +77,9 @@ ValidationReport beverloo_case(Size size) {
   const bool full = size == Size::full;
   // Outlets from 5 bead diameters (smaller ones clog intermittently); the silo stays wider than
   // 2.5 outlets (3.5 at full size), and the fill deeper than 1.2 silo diameters, so that neither
-  // the wall nor the falling surface changes the flow (Nedderman 1992; Mankoc et al. 2007). A
-  // wide range of outlets keeps the two-parameter fit well conditioned: over 5-7 d, flows within
-  // 3 % of Beverloo's (C 0.58, k 1.5) gave C 0.51, k 1.3.
+  // the wall nor the falling surface changes the flow (Nedderman 1992; Mankoc et al. 2007). The
+  // fit of two parameters through three outlets is sensitive: the wider the range of outlets, the
+  // better it is conditioned.
   const std::vector<double> ratios =
       full ? std::vector<double>{6.0, 7.5, 9.0} : std::vector<double>{5.0, 6.0, 7.0};
   const double silo_radius = full ? 16 * kBead : 10 * kBead;
