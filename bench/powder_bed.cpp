@@ -1,8 +1,8 @@
 // The powder-bed benchmark: 14,580 spheres of 30 um in a 1.8 x 0.9 mm box with five walls
 // (bench/data/, described in docs/performance.md), settled from a jittered lattice or timed on
 // the dense settled bed. Prints particle-steps per second and contacts per second.
-// --conduction conducts heat every step as well: the bed starts with a linear temperature
-// gradient from 300 K at x = 0 to 1300 K at the far end and the plate is held at 300 K.
+// --conduction conducts heat every step as well, as the benchmark problem states it: the bed
+// starts at 300 K, the plate is held at 400 K and the side walls are adiabatic.
 //
 //   dmls-bench-powder-bed --start settled --steps 10000 --threads 1
 //   dmls-bench-powder-bed --start settled --steps 10000 --threads 1 --conduction
@@ -30,8 +30,8 @@ using namespace dmls::engine;
 constexpr double kLength = 1.8e-3;
 constexpr double kWidth = 0.9e-3;
 constexpr double kHeight = 0.6e-3;
-constexpr double kCold = 300.0;  ///< K, the plate and the x = 0 end with --conduction
-constexpr double kHot = 1300.0;  ///< K, the far end
+constexpr double kBedTemperature = 300.0;    ///< K, every particle at the start
+constexpr double kPlateTemperature = 400.0;  ///< K, with --conduction
 
 /// The bed repeated tiles_x by tiles_y times in x and y.
 Particles tiled(const Particles& bed, int tiles_x, int tiles_y) {
@@ -47,7 +47,7 @@ Particles tiled(const Particles& bed, int tiles_x, int tiles_y) {
                  bed.radius[i],
                  bed.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(bed.radius[i], 3)),
                  0,
-                 300.0});
+                 kBedTemperature});
       }
     }
   }
@@ -64,21 +64,14 @@ std::vector<Wall> five_walls(double length, double width, std::optional<double> 
           {PlaneWall({0, width, 0}, {0, -1, 0}), {}, forever, 0}};
 }
 
-void set_gradient(Particles& p, double length) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.temperature[i] = kCold + (kHot - kCold) * std::clamp(p.position[i].x / length, 0.0, 1.0);
-    p.peak_temperature[i] = p.temperature[i];
-  }
-}
-
 void print_heat(const DemSystem& system) {
   const auto& t = system.particles().temperature;
   const HeatLedger books = system.heat_ledger();
   fmt::print(
-      "temperatures {:.1f} .. {:.1f} K, heat to the plate {:.4e} J, stored {:.4e} J, "
+      "temperatures {:.1f} .. {:.1f} K, heat from the plate {:.4e} J, stored {:.4e} J, "
       "imbalance {:.2e} J\n",
       *std::min_element(t.begin(), t.end()), *std::max_element(t.begin(), t.end()),
-      books.lost_to_walls, books.stored, books.imbalance());
+      -books.lost_to_walls, books.stored, books.imbalance());
 }
 
 }  // namespace
@@ -99,7 +92,8 @@ int main(int argc, char** argv) {
   app.add_option("--tiles", tiles, "replicate the bed NxM times in x and y");
   app.add_option("--data", data_dir, "folder of lattice_14580.csv and settled_14580.csv");
   app.add_option("--write-settled", write_settled, "write the final state to this CSV");
-  app.add_flag("--conduction", conduction, "conduct heat every step (gradient in x, cold plate)");
+  app.add_flag("--conduction", conduction,
+               "conduct heat every step (bed at 300 K, plate at 400 K)");
   CLI11_PARSE(app, argc, argv);
   int tiles_x = 1;
   int tiles_y = 1;
@@ -109,10 +103,9 @@ int main(int argc, char** argv) {
   }
   omp_set_num_threads(threads);
 
-  const Particles bed =
-      read_particle_csv(fmt::format("{}/{}_14580.csv", data_dir, start), {7800.0, 300.0, 0});
+  const Particles bed = read_particle_csv(fmt::format("{}/{}_14580.csv", data_dir, start),
+                                          {7800.0, kBedTemperature, 0});
   Particles particles = tiled(bed, tiles_x, tiles_y);
-  if (conduction) set_gradient(particles, tiles_x * kLength);
   Material powder;  // 15-5 PH, softened to 5 MPa for the mechanics
   powder.mechanics_youngs_modulus = 5e6;
   DemSettings settings;
@@ -121,7 +114,7 @@ int main(int argc, char** argv) {
   settings.domain = {{-1e-3, -1e-3, -1e-3},
                      {tiles_x * kLength + 1e-3, tiles_y * kWidth + 1e-3, kHeight + 1e-3}};
   settings.conduction = conduction;
-  const std::optional<double> plate = conduction ? std::optional(kCold) : std::nullopt;
+  const std::optional<double> plate = conduction ? std::optional(kPlateTemperature) : std::nullopt;
   DemSystem system(std::move(particles), {powder},
                    five_walls(tiles_x * kLength, tiles_y * kWidth, plate), settings);
 
