@@ -8,6 +8,7 @@
 //   dmls-bench-powder-bed --start settled --steps 10000 --threads 1 --conduction
 //   dmls-bench-powder-bed --start lattice --steps 60000 --write-settled out.csv
 //   dmls-bench-powder-bed --start settled --tiles 10x10 --steps 200     (scaling)
+//   dmls-bench-powder-bed --start settled --steps 10000 --segments 10   (spread of the rate)
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -19,6 +20,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/dem_system.hpp"
 #include "engine/io/particle_csv.hpp"
@@ -74,6 +76,17 @@ void print_heat(const DemSystem& system) {
       -books.lost_to_walls, books.stored, books.imbalance());
 }
 
+/// Each segment's rate, then the best and the median: on a machine whose cores change speed from
+/// minute to minute (docs/performance.md) the spread says how much a single figure can be trusted.
+void print_segments(std::vector<double> rates) {
+  fmt::print("segments (M particle-steps/s):");
+  for (const double rate : rates) fmt::print(" {:.3f}", rate);
+  std::sort(rates.begin(), rates.end());
+  const std::size_t n = rates.size();
+  const double median = n % 2 ? rates[n / 2] : 0.5 * (rates[n / 2 - 1] + rates[n / 2]);
+  fmt::print("\nsegments best {:.3f} M, median {:.3f} M\n", rates.back(), median);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,12 +95,15 @@ int main(int argc, char** argv) {
   std::string data_dir = DMLS_BENCH_DATA;
   std::string write_settled;
   long long steps = 10000;
+  long long segments = 1;
   int threads = 1;
   bool conduction = false;
   CLI::App app{"DEM powder-bed benchmark (docs/performance.md)"};
   app.add_option("--start", start, "lattice or settled")
       ->check(CLI::IsMember({"lattice", "settled"}));
   app.add_option("--steps", steps, "time steps to time")->check(CLI::PositiveNumber);
+  app.add_option("--segments", segments, "time the steps in this many equal segments")
+      ->check(CLI::PositiveNumber);
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--tiles", tiles, "replicate the bed NxM times in x and y");
   app.add_option("--data", data_dir, "folder of lattice_14580.csv and settled_14580.csv");
@@ -99,6 +115,10 @@ int main(int argc, char** argv) {
   int tiles_y = 1;
   if (std::sscanf(tiles.c_str(), "%dx%d", &tiles_x, &tiles_y) != 2 || tiles_x < 1 || tiles_y < 1) {
     std::fprintf(stderr, "--tiles: expected NxM, got '%s'\n", tiles.c_str());
+    return 2;
+  }
+  if (segments > steps) {
+    std::fprintf(stderr, "--segments %lld is more than --steps %lld\n", segments, steps);
     return 2;
   }
   omp_set_num_threads(threads);
@@ -118,8 +138,17 @@ int main(int argc, char** argv) {
   DemSystem system(std::move(particles), {powder},
                    five_walls(tiles_x * kLength, tiles_y * kWidth, plate), settings);
 
+  std::vector<double> segment_rates;
   const auto begin = std::chrono::steady_clock::now();
-  system.run(steps);
+  for (long long segment = 0; segment < segments; ++segment) {
+    const long long segment_steps = steps * (segment + 1) / segments - steps * segment / segments;
+    const auto segment_begin = std::chrono::steady_clock::now();
+    system.run(segment_steps);
+    const double segment_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - segment_begin).count();
+    segment_rates.push_back(static_cast<double>(system.particles().size()) *
+                            static_cast<double>(segment_steps) / segment_seconds / 1e6);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   const double particle_steps =
@@ -139,6 +168,7 @@ int main(int argc, char** argv) {
                  static_cast<double>(system.particles().size()),
              system.neighbors().builds());
   fmt::print("ns per particle-step {:.1f}\n", seconds / particle_steps * 1e9);
+  if (segments > 1) print_segments(segment_rates);
   if (conduction) print_heat(system);
   if (!write_settled.empty()) write_particle_csv(write_settled, system.particles());
   return 0;
