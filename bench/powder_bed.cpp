@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   std::string write_settled;
   long long steps = 10000;
   long long segments = 1;
+  double near_skin_fraction = DemSettings{}.near_skin_fraction;
   int threads = 1;
   bool conduction = false;
   CLI::App app{"DEM powder-bed benchmark (docs/performance.md)"};
@@ -104,6 +105,9 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "time steps to time")->check(CLI::PositiveNumber);
   app.add_option("--segments", segments, "time the steps in this many equal segments")
       ->check(CLI::PositiveNumber);
+  app.add_option("--near-skin-fraction", near_skin_fraction,
+                 "skin of the near list the kernels scan, as a fraction of the skin")
+      ->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--tiles", tiles, "replicate the bed NxM times in x and y");
   app.add_option("--data", data_dir, "folder of lattice_14580.csv and settled_14580.csv");
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
   DemSettings settings;
   settings.time_step = 5e-7;
   settings.skin = 15e-6;
+  settings.near_skin_fraction = near_skin_fraction;
   settings.domain = {{-1e-3, -1e-3, -1e-3},
                      {tiles_x * kLength + 1e-3, tiles_y * kWidth + 1e-3, kHeight + 1e-3}};
   settings.conduction = conduction;
@@ -162,11 +167,14 @@ int main(int argc, char** argv) {
   fmt::print("contacts at end {:.0f} ({:.2f} per particle), contact-steps/s {:.3f} M\n", contacts,
              contacts / static_cast<double>(system.particles().size()),
              contacts * static_cast<double>(steps) / seconds / 1e6);
-  fmt::print("neighbour pairs {} ({:.2f} per particle), list builds {}\n",
-             system.neighbors().pairs(),
-             static_cast<double>(system.neighbors().pairs()) /
-                 static_cast<double>(system.particles().size()),
-             system.neighbors().builds());
+  const NeighborList& list = system.neighbors();
+  const auto per_particle = [&](std::size_t pairs) {
+    return static_cast<double>(pairs) / static_cast<double>(system.particles().size());
+  };
+  fmt::print("neighbour pairs {} ({:.2f} per particle), list builds {}\n", list.candidate_pairs(),
+             per_particle(list.candidate_pairs()), list.builds());
+  fmt::print("near pairs {} ({:.2f} per particle, near skin {:.3g} um), selections {}\n",
+             list.pairs(), per_particle(list.pairs()), list.near_skin() * 1e6, list.selections());
   fmt::print("ns per particle-step {:.1f}\n", seconds / particle_steps * 1e9);
   if (segments > 1) print_segments(segment_rates);
   if (conduction) print_heat(system);

@@ -23,6 +23,14 @@ double default_skin(const Particles& particles) {
   return 0.5 * *std::min_element(particles.radius.begin(), particles.radius.end());
 }
 
+NeighborList make_neighbor_list(const DemSettings& settings, const Particles& particles) {
+  if (!(settings.near_skin_fraction > 0.0 && settings.near_skin_fraction <= 1.0)) {
+    throw std::invalid_argument("the near-list skin fraction must be in (0, 1]");
+  }
+  const double skin = settings.skin > 0.0 ? settings.skin : default_skin(particles);
+  return NeighborList(skin, skin * settings.near_skin_fraction);
+}
+
 }  // namespace
 
 DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::vector<Wall> walls,
@@ -32,7 +40,7 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
       table_(materials_, settings.conductance),
       model_(choose_model(table_)),
       settings_(settings),
-      neighbors_(settings.skin > 0.0 ? settings.skin : default_skin(particles_)),
+      neighbors_(make_neighbor_list(settings, particles_)),
       walls_(std::move(walls)) {
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("time step must be positive");
   for (const std::int32_t m : particles_.material) require_material(m, "a particle");
@@ -66,10 +74,15 @@ void DemSystem::run(std::int64_t steps) {
 }
 
 void DemSystem::step() {
-  const bool stale = kick_and_drift();
+  const ListState lists = kick_and_drift();
   time_ += settings_.time_step;
   ++steps_;
-  if (stale || walls_moved_half_skin()) rebuild();
+  if (lists == ListState::stale || walls_moved_half_skin()) {
+    rebuild();
+  } else if (lists == ListState::near_stale) {
+    neighbors_.select_near(particles_);
+    reset_pair_forces();
+  }
   compute_forces();
   if (settings_.conduction) {
     finish_kick<true>(worst_overlap_);
@@ -79,23 +92,30 @@ void DemSystem::step() {
   }
 }
 
-bool DemSystem::kick_and_drift() {
+DemSystem::ListState DemSystem::kick_and_drift() {
   const double dt = settings_.time_step;
   const double h = 0.5 * dt;
   Particles& p = particles_;
   const std::vector<Vec3>& built = neighbors_.built_positions();
-  if (built.size() != p.size()) return true;
+  const std::vector<Vec3>& selected = neighbors_.selected_positions();
+  if (built.size() != p.size()) return ListState::stale;
   const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();  // (skin / 2)^2
+  const double near_limit = 0.25 * neighbors_.near_skin() * neighbors_.near_skin();
   bool stale = false;
+  bool near_stale = false;
   const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) reduction(|| : stale)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) \
+    reduction(||                                                         \
+              : stale, near_stale)
   for (std::int64_t i = 0; i < count; ++i) {
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
     stale = norm2(p.position[i] - built[i]) > limit || stale;
+    near_stale = norm2(p.position[i] - selected[i]) > near_limit || near_stale;
   }
-  return stale;
+  if (stale) return ListState::stale;
+  return near_stale ? ListState::near_stale : ListState::current;
 }
 
 template <bool conduct>
@@ -297,11 +317,15 @@ void DemSystem::rebuild() {
 
 void DemSystem::build_lists(const std::vector<std::int64_t>& slots) {
   neighbors_.build(particles_, slots);
-  pair_forces_.reset(neighbors_.shear, particles_.size(), table_.has_rolling_friction(),
-                     settings_.conduction);
+  reset_pair_forces();
   if (!slots.empty()) wall_history_.remap(slots);
   find_wall_candidates();
   if (settings_.conduction) check_thermal_step();
+}
+
+void DemSystem::reset_pair_forces() {
+  pair_forces_.reset(neighbors_.shear, particles_.size(), table_.has_rolling_friction(),
+                     settings_.conduction);
 }
 
 void DemSystem::require_material(std::int32_t material, const char* owner) const {
@@ -338,19 +362,16 @@ struct DeepestOverlap {
 void add_pair_conductance_bounds(const Particles& p, const NeighborList& list,
                                  const ContactTable& table, ConductanceModel model,
                                  DeepestOverlap deepest, std::vector<double>& sum) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::uint32_t pair = list.first[i]; pair < list.first[i + 1]; ++pair) {
-      const std::uint32_t j = list.partner[pair];
-      const double reach = p.radius[i] + p.radius[j];
-      const double overlap =
-          deepest(reach - norm(p.position[i] - p.position[j]), std::min(p.radius[i], p.radius[j]));
-      const ContactCoefficients& c = table(p.material[i], p.material[j]);
-      const double h = c.conductivity * pair_contact_length(model, p.radius[i], p.radius[j],
-                                                            reach - overlap, c.overlap_scale);
-      sum[i] += h;
-      sum[j] += h;
-    }
-  }
+  list.for_each_candidate([&](std::uint32_t i, std::uint32_t j) {
+    const double reach = p.radius[i] + p.radius[j];
+    const double overlap =
+        deepest(reach - norm(p.position[i] - p.position[j]), std::min(p.radius[i], p.radius[j]));
+    const ContactCoefficients& c = table(p.material[i], p.material[j]);
+    const double h = c.conductivity * pair_contact_length(model, p.radius[i], p.radius[j],
+                                                          reach - overlap, c.overlap_scale);
+    sum[i] += h;
+    sum[j] += h;
+  });
 }
 
 void add_wall_conductance_bounds(const Particles& p, const Wall& wall, const Vec3& offset,

@@ -55,6 +55,9 @@ struct Domain {
 struct DemSettings {
   double time_step = 1e-7;
   double skin = 0.0;  ///< neighbour skin; 0 picks half the smallest radius at the first build
+  /// Skin of the near list the kernels scan, as a fraction of `skin` (neighbor_list.hpp), in
+  /// (0, 1]; 1 scans every candidate. Only the cost depends on it, not the results.
+  double near_skin_fraction = 0.2;
   Vec3 gravity{0.0, 0.0, -9.81};
   Domain domain;
   /// Blow-up guards: a step stops with SimulationError beyond these.
@@ -124,8 +127,9 @@ class DemSystem {
   void compute_forces();
   template <class Model, bool conduct>
   void run_kernels();
-  /// First half kick and drift in one pass; returns whether the neighbour list became stale.
-  bool kick_and_drift();
+  enum class ListState { current, near_stale, stale };
+  /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
+  ListState kick_and_drift();
   /// Second half kick (and, with `conduct`, the enthalpy step); checks the state is sane (finite,
   /// below the speed limit).
   template <bool conduct>
@@ -154,6 +158,8 @@ class DemSystem {
   void rebuild();
   /// Builds the neighbour list, pair slots and wall candidates; `slots` maps new to old indices.
   void build_lists(const std::vector<std::int64_t>& slots);
+  /// Fresh pair slots for the near list just built or selected.
+  void reset_pair_forces();
   void require_material(std::int32_t material, const char* owner) const;
   void find_wall_candidates();
   /// The wall kernels, called by every thread of run_kernels' team; the result covers the

@@ -9,11 +9,22 @@
 
 namespace dmls::engine {
 
+NeighborList::NeighborList(double skin, double near_skin)
+    : skin_(skin), near_skin_(std::min(near_skin, skin)) {}
+
 void NeighborList::build(const Particles& particles,
                          const std::vector<std::int64_t>& previous_slot) {
   if (particles.size() >= std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("too many particles for 32-bit neighbour indices");
   }
+  find_candidates(particles);
+  built_positions_ = particles.position;
+  ++builds_;
+  select_near(particles, previous_slot);
+}
+
+void NeighborList::select_near(const Particles& particles,
+                               const std::vector<std::int64_t>& previous_slot) {
   std::vector<std::uint32_t> old_first;
   std::vector<std::uint32_t> old_partner;
   std::vector<Vec3> old_shear;
@@ -21,12 +32,41 @@ void NeighborList::build(const Particles& particles,
   old_partner.swap(partner);
   old_shear.swap(shear);
 
-  find_pairs(particles);
-  index_partners(particles.size());
+  const auto& x = particles.position;
+  const auto& r = particles.radius;
+  const auto near = [&](std::uint32_t i, std::uint32_t j) {
+    const double reach = r[i] + r[j] + near_skin_;
+    return norm2(x[i] - x[j]) < reach * reach;
+  };
+  const std::size_t n = particles.size();
+  first.assign(n + 1, 0);
+  const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (std::int64_t i = 0; i < count; ++i) {
+    std::uint32_t found = 0;
+    for (std::uint32_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c) {
+      found += near(static_cast<std::uint32_t>(i), candidate_partner_[c]) ? 1 : 0;
+    }
+    first[i + 1] = found;
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  partner.resize(first[n]);
+  owner.resize(first[n]);
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (std::int64_t i = 0; i < count; ++i) {
+    std::uint32_t slot = first[i];
+    for (std::uint32_t c = candidate_first_[i]; c < candidate_first_[i + 1]; ++c) {
+      const std::uint32_t j = candidate_partner_[c];
+      if (!near(static_cast<std::uint32_t>(i), j)) continue;
+      owner[slot] = static_cast<std::uint32_t>(i);
+      partner[slot++] = j;
+    }
+  }
+  index_partners(n);
   shear.assign(partner.size(), Vec3{});
   if (!old_first.empty()) carry_history(old_first, old_partner, old_shear, previous_slot);
-  built_positions_ = particles.position;
-  ++builds_;
+  selected_positions_ = particles.position;
+  ++selections_;
 }
 
 void NeighborList::carry_history(const std::vector<std::uint32_t>& old_first,
@@ -60,7 +100,7 @@ void NeighborList::carry_history(const std::vector<std::uint32_t>& old_first,
   }
 }
 
-void NeighborList::find_pairs(const Particles& particles) {
+void NeighborList::find_candidates(const Particles& particles) {
   const std::size_t n = particles.size();
   double max_radius = 0.0;
   for (const double r : particles.radius) max_radius = std::max(max_radius, r);
@@ -76,27 +116,23 @@ void NeighborList::find_pairs(const Particles& particles) {
   };
 
   // Two passes (count, then fill) keep the build free of per-particle allocations.
-  first.assign(n + 1, 0);
+  std::vector<std::uint32_t>& row = candidate_first_;
+  std::vector<std::uint32_t>& partners = candidate_partner_;
+  row.assign(n + 1, 0);
   const auto count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
   for (std::int64_t i = 0; i < count; ++i) {
     std::uint32_t found = 0;
     for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t) { ++found; });
-    first[i + 1] = found;
+    row[i + 1] = found;
   }
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-  partner.resize(first[n]);
+  for (std::size_t i = 0; i < n; ++i) row[i + 1] += row[i];
+  partners.resize(row[n]);
 #pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
   for (std::int64_t i = 0; i < count; ++i) {
-    std::uint32_t slot = first[i];
-    for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t j) { partner[slot++] = j; });
-    std::sort(partner.begin() + first[i], partner.begin() + first[i + 1]);
-  }
-  owner.resize(partner.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < count; ++i) {
-    std::fill(owner.begin() + first[i], owner.begin() + first[i + 1],
-              static_cast<std::uint32_t>(i));
+    std::uint32_t slot = row[i];
+    for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t j) { partners[slot++] = j; });
+    std::sort(partners.begin() + row[i], partners.begin() + row[i + 1]);
   }
 }
 

@@ -21,8 +21,15 @@ Material soft_steel() {
   return m;
 }
 
+DemSettings settling_settings() {
+  DemSettings settings;
+  settings.time_step = 5e-7;
+  settings.skin = 15e-6;
+  return settings;
+}
+
 /// A jittered lattice of 30 um spheres above a floor, inside a box: falls and settles.
-DemSystem falling_bed() {
+DemSystem falling_bed(DemSettings settings = settling_settings()) {
   Particles p;
   const LatticeRequest lattice{{{0, 0, 0}, {1.24e-3, 0.62e-3, 0.31e-3}},
                                31e-6,
@@ -32,10 +39,17 @@ DemSystem falling_bed() {
   insert_lattice(p, lattice);
   std::vector<Wall> walls{
       {BoxWall({0, 0, 0}, {1.24e-3, 0.62e-3, 1e-3}, Containment::container), {}, kForever, 0}};
-  DemSettings settings;
-  settings.time_step = 5e-7;
-  settings.skin = 15e-6;
   return DemSystem(std::move(p), {soft_steel()}, std::move(walls), settings);
+}
+
+/// Every run's final positions equal the first run's, bit for bit.
+void expect_identical(const std::vector<std::vector<Vec3>>& positions) {
+  for (std::size_t k = 1; k < positions.size(); ++k) {
+    ASSERT_EQ(positions[k].size(), positions[0].size());
+    for (std::size_t i = 0; i < positions[0].size(); ++i) {
+      ASSERT_TRUE(positions[k][i] == positions[0][i]) << "particle " << i << ", run " << k;
+    }
+  }
 }
 
 TEST(DemSystem, TrajectoriesAreBitIdenticalForAnyThreadCount) {
@@ -50,11 +64,33 @@ TEST(DemSystem, TrajectoriesAreBitIdenticalForAnyThreadCount) {
     positions.push_back(system.particles().position);
   }
   omp_set_num_threads(before);
-  for (std::size_t k = 1; k < positions.size(); ++k) {
-    ASSERT_EQ(positions[k].size(), positions[0].size());
-    for (std::size_t i = 0; i < positions[0].size(); ++i) {
-      ASSERT_TRUE(positions[k][i] == positions[0][i]) << "particle " << i << ", run " << k;
+  expect_identical(positions);
+}
+
+TEST(DemSystem, TheNearSkinChangesTheCostNotTheTrajectory) {
+  // The near list only drops pairs that do not touch, and carries the history of the others, so
+  // trajectories are bit-identical whatever its skin; a small one is re-selected often.
+  std::vector<std::vector<Vec3>> positions;
+  for (const double fraction : {1.0, 0.2, 0.05}) {
+    DemSettings settings = settling_settings();
+    settings.near_skin_fraction = fraction;
+    DemSystem system = falling_bed(settings);
+    system.run(600);
+    EXPECT_GT(system.contacts(), 1000u);
+    if (fraction < 1.0) {
+      EXPECT_GT(system.neighbors().selections(), system.neighbors().builds());
+      EXPECT_LT(system.neighbors().pairs(), system.neighbors().candidate_pairs());
     }
+    positions.push_back(system.particles().position);
+  }
+  expect_identical(positions);
+}
+
+TEST(DemSystem, ANearSkinFractionOutsideZeroToOneIsRefused) {
+  for (const double fraction : {0.0, -0.1, 1.5}) {
+    DemSettings settings;
+    settings.near_skin_fraction = fraction;
+    EXPECT_THROW(falling_bed(settings), std::invalid_argument) << fraction;
   }
 }
 

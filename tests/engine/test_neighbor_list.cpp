@@ -1,0 +1,104 @@
+// The two-level neighbour list: the near list is exactly the candidates within the near reach,
+// after a build and after a re-selection, and it keeps the history of the pairs it keeps.
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <utility>
+
+#include "engine/neighbor_list.hpp"
+
+namespace dmls::engine {
+namespace {
+
+/// A polydisperse cloud with pairs at every gap from overlapping to beyond the skin.
+Particles cloud() {
+  Particles p;
+  for (int ix = 0; ix < 12; ++ix) {
+    for (int iy = 0; iy < 12; ++iy) {
+      for (int iz = 0; iz < 4; ++iz) {
+        const double radius = (10.0 + 3.0 * ((ix + 2 * iy + 3 * iz) % 4)) * 1e-6;
+        const Vec3 at{ix * 29e-6 + 1e-6 * (iy % 3), iy * 29e-6 + 1e-6 * (iz % 2), iz * 29e-6};
+        p.add({at, {}, {}, radius, 7800.0, 0, 300.0});
+      }
+    }
+  }
+  return p;
+}
+
+using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+PairSet brute_force(const Particles& p, double skin) {
+  PairSet pairs;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if (norm2(p.position[i] - p.position[j]) < reach * reach) pairs.insert({i, j});
+    }
+  }
+  return pairs;
+}
+
+PairSet near_pairs(const NeighborList& list) {
+  PairSet pairs;
+  const std::set<std::uint32_t> positions(list.partner_position.begin(),
+                                          list.partner_position.end());
+  EXPECT_EQ(positions.size(), list.pairs()) << "the partner order is a permutation";
+  for (std::uint32_t i = 0; i + 1 < list.first.size(); ++i) {
+    for (std::uint32_t s = list.first[i]; s < list.first[i + 1]; ++s) {
+      const std::uint32_t j = list.partner[s];
+      EXPECT_EQ(list.owner[s], i);
+      // The slot stands in j's run of the partner order.
+      EXPECT_GE(list.partner_position[s], list.as_partner_first[j]);
+      EXPECT_LT(list.partner_position[s], list.as_partner_first[j + 1]);
+      pairs.insert({i, j});
+    }
+  }
+  return pairs;
+}
+
+PairSet candidate_pairs(const NeighborList& list) {
+  PairSet pairs;
+  list.for_each_candidate([&](std::uint32_t i, std::uint32_t j) { pairs.insert({i, j}); });
+  return pairs;
+}
+
+TEST(NeighborList, TheNearListIsTheCandidatesWithinTheNearReach) {
+  Particles p = cloud();
+  NeighborList list(8e-6, 2e-6);
+  list.build(p);
+  EXPECT_EQ(candidate_pairs(list), brute_force(p, 8e-6));
+  EXPECT_EQ(near_pairs(list), brute_force(p, 2e-6));
+  ASSERT_LT(list.pairs(), list.candidate_pairs()) << "the cloud must test the selection";
+
+  // Move every particle by less than half the skin: a re-selection sees the new gaps.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] += Vec3{i % 2 ? 3.5e-6 : -3.5e-6, 0.0, i % 3 ? 1e-6 : 0.0};
+  }
+  list.select_near(p);
+  EXPECT_EQ(near_pairs(list), brute_force(p, 2e-6));
+  EXPECT_EQ(list.selections(), 2u);
+  EXPECT_EQ(list.builds(), 1u);
+}
+
+TEST(NeighborList, ASelectionKeepsTheHistoryOfThePairsItKeeps) {
+  const Particles p = cloud();
+  NeighborList list(8e-6, 2e-6);
+  list.build(p);
+  for (std::size_t s = 0; s < list.pairs(); ++s) {
+    list.shear[s] = {1e-9 * list.owner[s], 1e-9 * list.partner[s], 0.0};
+  }
+  list.select_near(p);
+  ASSERT_GT(list.pairs(), 0u);
+  for (std::size_t s = 0; s < list.pairs(); ++s) {
+    EXPECT_TRUE(list.shear[s] == (Vec3{1e-9 * list.owner[s], 1e-9 * list.partner[s], 0.0}));
+  }
+}
+
+TEST(NeighborList, ANearSkinLargerThanTheSkinIsTheSkin) {
+  const NeighborList list(5e-6, 9e-6);
+  EXPECT_EQ(list.near_skin(), 5e-6);
+}
+
+}  // namespace
+}  // namespace dmls::engine
