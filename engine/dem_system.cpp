@@ -1,7 +1,6 @@
 #include "dem_system.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -101,21 +100,20 @@ DemSystem::ListState DemSystem::kick_and_drift() {
   if (built.size() != p.size()) return ListState::stale;
   const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();  // (skin / 2)^2
   const double near_limit = 0.25 * neighbors_.near_skin() * neighbors_.near_skin();
-  bool stale = false;
-  bool near_stale = false;
+  // The lists' state is the worst any particle leaves them in (ListState is ordered).
+  int state = 0;
   const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) \
-    reduction(||                                                         \
-              : stale, near_stale)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) reduction(max : state)
   for (std::int64_t i = 0; i < count; ++i) {
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
-    stale = norm2(p.position[i] - built[i]) > limit || stale;
-    near_stale = norm2(p.position[i] - selected[i]) > near_limit || near_stale;
+    const int moved = norm2(p.position[i] - built[i]) > limit           ? 2
+                      : norm2(p.position[i] - selected[i]) > near_limit ? 1
+                                                                        : 0;
+    state = std::max(state, moved);
   }
-  if (stale) return ListState::stale;
-  return near_stale ? ListState::near_stale : ListState::current;
+  return static_cast<ListState>(state);
 }
 
 template <bool conduct>

@@ -127,7 +127,8 @@ class DemSystem {
   void compute_forces();
   template <class Model, bool conduct>
   void run_kernels();
-  enum class ListState { current, near_stale, stale };
+  /// Ordered from fresh to stale: of several particles' states, the largest applies.
+  enum class ListState { current = 0, near_stale = 1, stale = 2 };
   /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
   ListState kick_and_drift();
   /// Second half kick (and, with `conduct`, the enthalpy step); checks the state is sane (finite,
