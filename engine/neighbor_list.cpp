@@ -25,6 +25,10 @@ void NeighborList::build(const Particles& particles,
 
 void NeighborList::select_near(const Particles& particles,
                                const std::vector<std::int64_t>& previous_slot) {
+  if (candidate_first_.size() != particles.size() + 1) {
+    throw std::logic_error(
+        "near list selected for other particles than the candidates were built for");
+  }
   std::vector<std::uint32_t> old_first;
   std::vector<std::uint32_t> old_partner;
   std::vector<Vec3> old_shear;

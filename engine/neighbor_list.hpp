@@ -8,7 +8,7 @@
 // r_i + r_j + near skin, re-selected from the candidates (a scan, no grid) when some particle has
 // moved more than half the near skin since the last selection. A large skin keeps grid builds rare;
 // a small near skin keeps the list the kernels scan every step short: in a settled bed only about
-// 40 % of the candidates within a skin of half the radius touch.
+// 40 % of the candidates within a skin of one radius touch.
 //
 // Both are half lists in compressed-row form: particle i's partners j > i are
 // partner[first[i] .. first[i+1]), ascending (owner[] holds the i of each slot). Each pair owns a
@@ -34,7 +34,8 @@ class NeighborList {
   /// current index to its index when the list was last built (-1 for new particles), so that the
   /// shear history of surviving pairs is carried over; empty means "same indices as before".
   void build(const Particles& particles, const std::vector<std::int64_t>& previous_slot = {});
-  /// Re-selects the near list from the candidates (same particle indices), carrying the history.
+  /// Re-selects the near list from the candidates (same particle indices), carrying the history;
+  /// std::logic_error if the particles were added or removed since the last build.
   void select_near(const Particles& particles) { select_near(particles, {}); }
 
   /// Positions at the last build: the candidates are stale once a particle moved half the skin.

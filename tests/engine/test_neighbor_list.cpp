@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <stdexcept>
 #include <utility>
 
 #include "engine/neighbor_list.hpp"
@@ -93,6 +94,15 @@ TEST(NeighborList, ASelectionKeepsTheHistoryOfThePairsItKeeps) {
   for (std::size_t s = 0; s < list.pairs(); ++s) {
     EXPECT_TRUE(list.shear[s] == (Vec3{1e-9 * list.owner[s], 1e-9 * list.partner[s], 0.0}));
   }
+}
+
+TEST(NeighborList, ASelectionForOtherParticlesThanTheBuildIsRefused) {
+  Particles p = cloud();
+  NeighborList list(8e-6, 2e-6);
+  EXPECT_THROW(list.select_near(p), std::logic_error);
+  list.build(p);
+  p.add({{1e-3, 1e-3, 1e-3}, {}, {}, 10e-6, 7800.0, 0, 300.0});
+  EXPECT_THROW(list.select_near(p), std::logic_error);
 }
 
 TEST(NeighborList, ANearSkinLargerThanTheSkinIsTheSkin) {
