@@ -87,20 +87,23 @@ class BlockContacts {
     forget_ended<with_rolling, conduct>(list, out, slots_begin, slots);
     // Raw pointers: the byte arrays may alias anything, and the compiler would reload every
     // vector's data pointer at each slot.
-    const std::uint32_t* row = list.first.data();
-    const std::uint8_t* now = touches.data() - slots_begin;
+    // One flat loop over the block's slots, not one short loop per particle: the particles' pair
+    // counts vary (2 to 6), and the exit of each short loop was a mispredicted branch.
+    const std::uint8_t* now = touches.data();
     pair.resize(slots);
-    first.resize(end - begin + 1);
+    found_before.resize(slots + 1);
     std::uint32_t* pairs = pair.data();
+    std::uint32_t* before = found_before.data();
     std::uint32_t found = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-      first[i - begin] = found;
-      for (std::uint32_t slot = row[i]; slot < row[i + 1]; ++slot) {
-        pairs[found] = slot;
-        found += now[slot];
-      }
+    for (std::uint32_t s = 0; s < slots; ++s) {
+      before[s] = found;
+      pairs[found] = slots_begin + s;
+      found += now[s];
     }
-    first[end - begin] = found;
+    before[slots] = found;
+    const std::uint32_t* row = list.first.data();
+    first.resize(end - begin + 1);
+    for (std::size_t i = begin; i <= end; ++i) first[i - begin] = before[row[i] - slots_begin];
     for (std::vector<Vec3>* v : {&force, &lever, &shear}) v->resize(found);
     if (with_rolling) rolling.resize(found);
     heat.resize(conduct ? found : 0);
@@ -142,7 +145,8 @@ class BlockContacts {
     }
   }
 
-  std::vector<std::uint8_t> touches;  ///< per slot of the block
+  std::vector<std::uint8_t> touches;        ///< per slot of the block
+  std::vector<std::uint32_t> found_before;  ///< per slot of the block: contacts found before it
 };
 
 /// Evaluates the contacts `found` collected into its arrays (the new shear history included).
@@ -196,26 +200,26 @@ double store_contacts(const Particles& p, const BlockContacts& found, std::size_
                       std::size_t end, const Vec3& gravity, NeighborList& list, PairForces& out,
                       double worst_overlap) {
   for (std::size_t i = begin; i < end; ++i) {
-    Vec3 force = gravity * p.mass[i];
-    Vec3 lever{};
-    Vec3 rolling{};
-    double heat = 0.0;
-    for (std::uint32_t c = found.first[i - begin]; c < found.first[i - begin + 1]; ++c) {
-      const std::uint32_t pair = found.pair[c];
-      const std::uint32_t at = list.partner_position[pair];
-      list.shear[pair] = found.shear[c];
-      out.force[at] = found.force[c];
-      out.lever[at] = found.lever[c];
-      force += found.force[c];
-      lever += found.lever[c];
-      if (with_rolling) rolling += out.rolling[at] = found.rolling[c];
-      if (conduct) heat += out.heat[at] = found.heat[c];
-      worst_overlap = std::max(worst_overlap, found.relative_overlap[c]);
-    }
-    out.own_force[i] = force;
-    out.own_lever[i] = lever;
-    if (with_rolling) out.own_rolling[i] = rolling;
-    if (conduct) out.own_heat[i] = heat;
+    out.own_force[i] = gravity * p.mass[i];
+    out.own_lever[i] = {};
+    if (with_rolling) out.own_rolling[i] = {};
+    if (conduct) out.own_heat[i] = 0.0;
+  }
+  // One flat loop over the contacts, adding into the owners' sums in memory: a loop per particle
+  // would end in a mispredicted branch for most particles (their contact counts vary).
+  const std::uint32_t contacts = found.size();
+  for (std::uint32_t c = 0; c < contacts; ++c) {
+    const std::uint32_t pair = found.pair[c];
+    const std::uint32_t at = list.partner_position[pair];
+    const std::uint32_t i = list.owner[pair];
+    list.shear[pair] = found.shear[c];
+    out.force[at] = found.force[c];
+    out.lever[at] = found.lever[c];
+    out.own_force[i] += found.force[c];
+    out.own_lever[i] += found.lever[c];
+    if (with_rolling) out.own_rolling[i] += out.rolling[at] = found.rolling[c];
+    if (conduct) out.own_heat[i] += out.heat[at] = found.heat[c];
+    worst_overlap = std::max(worst_overlap, found.relative_overlap[c]);
   }
   return worst_overlap;
 }
