@@ -52,7 +52,7 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
   wall_history_.resize(particles_.size());
   rebuild();
   compute_forces();
-  if (worst_overlap_ > settings_.max_overlap_fraction) report_failure(worst_overlap_);
+  if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);
 }
 
 void DemSystem::add_particles(const std::vector<ParticleState>& added) {
@@ -69,11 +69,27 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
 }
 
 void DemSystem::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  if (steps <= 0) return;
+  // Between two steps of one run the second half kick of the first and the first half kick and
+  // drift of the next are one pass over the particles (the forces are the same): a third less
+  // memory traffic in the integration. The state between runs is that of a whole step.
+  ListState lists = kick_and_drift();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    evaluate_step(lists);
+    const bool last = s + 1 == steps;
+    if (settings_.conduction) {
+      lists = last ? finish_kick<true, false>() : finish_kick<true, true>();
+    } else {
+      lists = last ? finish_kick<false, false>() : finish_kick<false, true>();
+    }
+  }
 }
 
 void DemSystem::step() {
-  const ListState lists = kick_and_drift();
+  run(1);
+}
+
+void DemSystem::evaluate_step(ListState lists) {
   time_ += settings_.time_step;
   ++steps_;
   if (lists == ListState::stale || walls_moved_half_skin()) {
@@ -83,13 +99,19 @@ void DemSystem::step() {
     reset_pair_forces();
   }
   compute_forces();
-  if (settings_.conduction) {
-    finish_kick<true>(worst_overlap_);
-    ledger_.lost_to_walls -= wall_heat_flow_ * settings_.time_step;
-  } else {
-    finish_kick<false>(worst_overlap_);
-  }
+  if (settings_.conduction) ledger_.lost_to_walls -= wall_heat_flow_ * settings_.time_step;
 }
+
+namespace {
+
+/// How the lists stand after particle i moved: ListState's values 0 (current), 1 (near list
+/// stale) or 2 (stale).
+int list_state_after_move(const Vec3& position, const Vec3& built, const Vec3& selected,
+                          double limit, double near_limit) {
+  return norm2(position - built) > limit ? 2 : norm2(position - selected) > near_limit ? 1 : 0;
+}
+
+}  // namespace
 
 DemSystem::ListState DemSystem::kick_and_drift() {
   const double dt = settings_.time_step;
@@ -108,32 +130,59 @@ DemSystem::ListState DemSystem::kick_and_drift() {
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
-    const int moved = norm2(p.position[i] - built[i]) > limit           ? 2
-                      : norm2(p.position[i] - selected[i]) > near_limit ? 1
-                                                                        : 0;
-    state = std::max(state, moved);
+    state = std::max(
+        state, list_state_after_move(p.position[i], built[i], selected[i], limit, near_limit));
   }
   return static_cast<ListState>(state);
 }
 
-template <bool conduct>
-void DemSystem::finish_kick(double worst_overlap) {
+template <bool conduct, bool and_next>
+DemSystem::ListState DemSystem::finish_kick() {
   const double dt = settings_.time_step;
   const double h = 0.5 * dt;
   const double speed_limit = settings_.max_speed * settings_.max_speed;
   Particles& p = particles_;
-  bool healthy = worst_overlap <= settings_.max_overlap_fraction;
+  const std::vector<Vec3>& built = neighbors_.built_positions();
+  const std::vector<Vec3>& selected = neighbors_.selected_positions();
+  const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();
+  const double near_limit = 0.25 * neighbors_.near_skin() * neighbors_.near_skin();
+  if (and_next && worst_overlap_ > settings_.max_overlap_fraction) {
+    finish_kick<conduct, false>();  // reports the failure with the step's end state
+  }
+  // A particle too fast (or not finite) at the step's end is left as it is, not kicked on, and the
+  // first such particle (by index) is named as a step-by-step integration would name it.
   const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) reduction(&& : healthy)
+  std::int64_t first_not_finite = count;
+  std::int64_t first_too_fast = count;
+  int state = 0;
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) \
+    reduction(min                                                        \
+              : first_not_finite, first_too_fast) reduction(max          \
+                                                            : state)
   for (std::int64_t i = 0; i < count; ++i) {
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
-    // NaN fails every comparison, so it is caught here too.
-    healthy = norm2(p.velocity[i]) <= speed_limit && healthy;
     // The heat flows were computed with the temperatures of the step's start: forward Euler.
     if constexpr (conduct) heat_->add_energy(p, i, p.heat_flow[i] * dt, dt);
+    const double speed = norm2(p.velocity[i]);
+    if (!(speed <= speed_limit)) {  // NaN fails every comparison, so it is caught here too
+      if (!std::isfinite(norm2(p.position[i]) + speed))
+        first_not_finite = std::min(first_not_finite, i);
+      first_too_fast = std::min(first_too_fast, i);
+      continue;
+    }
+    if constexpr (and_next) {
+      p.velocity[i] += p.force[i] * (h / p.mass[i]);
+      p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
+      p.position[i] += p.velocity[i] * dt;
+      state = std::max(
+          state, list_state_after_move(p.position[i], built[i], selected[i], limit, near_limit));
+    }
   }
-  if (!healthy) report_failure(worst_overlap);
+  if (first_not_finite < count) report_not_finite(static_cast<std::size_t>(first_not_finite));
+  if (first_too_fast < count) report_too_fast(static_cast<std::size_t>(first_too_fast));
+  if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);
+  return static_cast<ListState>(state);
 }
 
 void DemSystem::compute_forces() {
@@ -247,26 +296,33 @@ void DemSystem::find_wall_candidates() {
   }
 }
 
-void DemSystem::report_failure(double worst_overlap) const {
-  const Particles& p = particles_;
-  const double speed_limit = settings_.max_speed * settings_.max_speed;
+std::string DemSystem::failure_prefix() const {
   std::ostringstream message;
   message << "simulation stopped at step " << steps_ << " (t = " << time_ << " s): ";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!std::isfinite(norm2(p.position[i]) + norm2(p.velocity[i]))) {
-      message << "particle " << p.id[i] << " has a non-finite position or velocity";
-      throw SimulationError(message.str() + "; the time step is probably too large");
-    }
-    if (norm2(p.velocity[i]) > speed_limit) {
-      message << "particle " << p.id[i] << " moves at " << norm(p.velocity[i])
-              << " m/s, above the limit of " << settings_.max_speed << " m/s";
-      throw SimulationError(message.str() + "; the time step is probably too large");
-    }
-  }
-  message << "an overlap reached " << worst_overlap * 100.0 << " % of a particle radius (limit "
-          << settings_.max_overlap_fraction * 100.0 << " %), " << deepest_overlap_site();
-  throw SimulationError(message.str() +
-                        "; the time step is too large or the contacts too soft for the load");
+  return message.str();
+}
+
+void DemSystem::report_not_finite(std::size_t i) const {
+  throw SimulationError(failure_prefix() + "particle " + std::to_string(particles_.id[i]) +
+                        " has a non-finite position or velocity; the time step is probably too "
+                        "large");
+}
+
+void DemSystem::report_too_fast(std::size_t i) const {
+  std::ostringstream message;
+  message << failure_prefix() << "particle " << particles_.id[i] << " moves at "
+          << norm(particles_.velocity[i]) << " m/s, above the limit of " << settings_.max_speed
+          << " m/s; the time step is probably too large";
+  throw SimulationError(message.str());
+}
+
+void DemSystem::report_overlap(double worst_overlap) const {
+  std::ostringstream message;
+  message << failure_prefix() << "an overlap reached " << worst_overlap * 100.0
+          << " % of a particle radius (limit " << settings_.max_overlap_fraction * 100.0 << " %), "
+          << deepest_overlap_site()
+          << "; the time step is too large or the contacts too soft for the load";
+  throw SimulationError(message.str());
 }
 
 std::string DemSystem::deepest_overlap_site() const {

@@ -131,10 +131,13 @@ class DemSystem {
   enum class ListState { current = 0, near_stale = 1, stale = 2 };
   /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
   ListState kick_and_drift();
+  /// The step's clock, the lists' upkeep as `lists` says and the forces.
+  void evaluate_step(ListState lists);
   /// Second half kick (and, with `conduct`, the enthalpy step); checks the state is sane (finite,
-  /// below the speed limit).
-  template <bool conduct>
-  void finish_kick(double worst_overlap);
+  /// below the speed limit, overlaps below the guard). With `and_next` the same pass makes the
+  /// next step's first half kick and drift and returns the lists' state as kick_and_drift.
+  template <bool conduct, bool and_next>
+  ListState finish_kick();
   /// Calls visit(wall index, particle, touch) for every touch of an active wall with one of its
   /// candidates at the current positions (diagnostics and energy, not the force kernels).
   template <class Visit>
@@ -171,7 +174,10 @@ class DemSystem {
   void add_wall_energy(EnergyBudget& e) const;
   std::vector<std::int64_t> remove_departed();
   std::vector<std::int64_t> sort_spatially();
-  [[noreturn]] void report_failure(double worst_overlap) const;
+  std::string failure_prefix() const;
+  [[noreturn]] void report_not_finite(std::size_t i) const;
+  [[noreturn]] void report_too_fast(std::size_t i) const;
+  [[noreturn]] void report_overlap(double worst_overlap) const;
 
   Particles particles_;
   std::vector<Material> materials_;
