@@ -136,6 +136,39 @@ TEST(DemSystem, BlowUpStopsWithTheStepAndTheLikelyCause) {
   }
 }
 
+/// The message a pair stops with, run in one call or step by step: soft and overlapping, pushed
+/// apart faster than a low speed limit while still in contact; or far apart and approaching at
+/// 20 m/s, too deep in each other within one step.
+std::string blow_up_message(bool approaching, bool step_by_step) {
+  Particles p;
+  const double speed = approaching ? 10.0 : 0.0;
+  p.add({{0, 0, 0}, {speed, 0, 0}, {}, 15e-6, 7800.0, 0, 300.0});
+  p.add({{approaching ? 131e-6 : 25e-6, 0, 0}, {-speed, 0, 0}, {}, 15e-6, 7800.0, 0, 300.0});
+  DemSettings settings;
+  settings.time_step = approaching ? 1e-6 : 1e-7;
+  settings.gravity = {};
+  settings.max_speed = approaching ? 1e9 : 0.05;
+  DemSystem system(std::move(p), {approaching ? Material{} : soft_steel()}, {}, settings);
+  try {
+    for (int s = 0; s < 100; ++s) step_by_step ? system.step() : system.run(100);
+  } catch (const SimulationError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(DemSystem, ARunStopsAtTheStepAndParticleThatStepByStepStopsAt) {
+  // A run fuses the end of one step with the start of the next; a failure must still be reported
+  // with the state at the end of the failing step.
+  const std::string too_fast = blow_up_message(false, false);
+  EXPECT_NE(too_fast.find("moves at"), std::string::npos) << too_fast;
+  EXPECT_EQ(too_fast, blow_up_message(false, true));
+  const std::string overlap = blow_up_message(true, false);
+  EXPECT_NE(overlap.find("overlap reached"), std::string::npos) << overlap;
+  EXPECT_NE(overlap.find("step 6 "), std::string::npos) << overlap;
+  EXPECT_EQ(overlap, blow_up_message(true, true));
+}
+
 TEST(DemSystem, ParticlesLeavingTheDomainAreRemovedAndTimeStamped) {
   Particles p;
   p.add({{0, 0, 0}, {0, 0, -1.0}, {}, 15e-6, 7800.0, 0, 300.0});
