@@ -30,9 +30,10 @@ namespace dmls::engine {
 /// force on the lower-index particle i, the lever n x F_t from which both torques follow (-r_i
 /// lever on i, -r_j lever on j), the rolling torque when the model has one and the heat flow into
 /// i with conduction; pairs not in contact hold zeros, so the gather adds them without testing.
-/// Per particle: the sums over the pairs where it is the lower index ("own" pairs), made by the
-/// pair kernel while they are in cache, so the gather only visits the pairs where it is the
-/// partner.
+/// The sums over the pairs where a particle is the lower index ("own" pairs) are made by the pair
+/// kernel while they are in cache, in the particle's own force, torque (the lever sum, scaled by
+/// the radius in the gather) and heat flow, and in `own_rolling`; the gather then only visits the
+/// pairs where it is the partner.
 struct PairForces {
   std::vector<std::uint8_t> touching;  ///< per pair slot (list order)
   std::vector<Vec3> force;
@@ -40,10 +41,7 @@ struct PairForces {
   std::vector<Vec3> rolling;  ///< empty unless the model has rolling resistance
   std::vector<double> heat;   ///< W into i; empty unless heat is conducted
 
-  std::vector<Vec3> own_force;  ///< weight plus the forces of the own pairs
-  std::vector<Vec3> own_lever;
-  std::vector<Vec3> own_rolling;  ///< empty unless the model has rolling resistance
-  std::vector<double> own_heat;   ///< empty unless heat is conducted
+  std::vector<Vec3> own_rolling;  ///< per particle; empty unless the model has rolling resistance
 
   /// Fresh slots after a neighbour-list build: zero forces, and pairs with carried history
   /// marked touching so that the kernel clears it if the contact has ended.
@@ -56,10 +54,7 @@ struct PairForces {
     lever.assign(pairs, Vec3{});
     rolling.assign(with_rolling ? pairs : 0, Vec3{});
     heat.assign(with_heat ? pairs : 0, 0.0);
-    own_force.resize(particles);
-    own_lever.resize(particles);
     own_rolling.resize(with_rolling ? particles : 0);
-    own_heat.resize(with_heat ? particles : 0);
   }
 };
 
@@ -193,32 +188,43 @@ void evaluate_contacts(const Particles& p, const ContactTable& table, double dt,
 }
 
 /// Stores the evaluated contacts for the partners' gather (history in the pair slots), and each
-/// particle of the block sums its weight and its own contacts in list order. Returns the largest
-/// relative overlap.
+/// particle of the block sums its weight and its own contacts in list order (in its force, torque
+/// and heat flow). Returns the largest relative overlap.
 template <bool with_rolling, bool conduct>
-double store_contacts(const Particles& p, const BlockContacts& found, std::size_t begin,
-                      std::size_t end, const Vec3& gravity, NeighborList& list, PairForces& out,
+double store_contacts(Particles& p, const BlockContacts& found, std::size_t begin, std::size_t end,
+                      const Vec3& gravity, NeighborList& list, PairForces& out,
                       double worst_overlap) {
   for (std::size_t i = begin; i < end; ++i) {
-    out.own_force[i] = gravity * p.mass[i];
-    out.own_lever[i] = {};
+    p.force[i] = gravity * p.mass[i];
+    p.torque[i] = {};
     if (with_rolling) out.own_rolling[i] = {};
-    if (conduct) out.own_heat[i] = 0.0;
+    if (conduct) p.heat_flow[i] = 0.0;
   }
   // One flat loop over the contacts, adding into the owners' sums in memory: a loop per particle
-  // would end in a mispredicted branch for most particles (their contact counts vary).
+  // would end in a mispredicted branch for most particles (their contact counts vary). Raw
+  // pointers: through the vectors the compiler would reload every data pointer after each store.
+  const std::uint32_t* pairs = found.pair.data();
+  const std::uint32_t* positions = list.partner_position.data();
+  const std::uint32_t* owners = list.owner.data();
+  const Vec3* forces = found.force.data();
+  const Vec3* levers = found.lever.data();
+  Vec3* shear = list.shear.data();
+  Vec3* slot_force = out.force.data();
+  Vec3* slot_lever = out.lever.data();
+  Vec3* force = p.force.data();
+  Vec3* torque = p.torque.data();
   const std::uint32_t contacts = found.size();
   for (std::uint32_t c = 0; c < contacts; ++c) {
-    const std::uint32_t pair = found.pair[c];
-    const std::uint32_t at = list.partner_position[pair];
-    const std::uint32_t i = list.owner[pair];
-    list.shear[pair] = found.shear[c];
-    out.force[at] = found.force[c];
-    out.lever[at] = found.lever[c];
-    out.own_force[i] += found.force[c];
-    out.own_lever[i] += found.lever[c];
+    const std::uint32_t pair = pairs[c];
+    const std::uint32_t at = positions[pair];
+    const std::uint32_t i = owners[pair];
+    shear[pair] = found.shear[c];
+    slot_force[at] = forces[c];
+    slot_lever[at] = levers[c];
+    force[i] += forces[c];
+    torque[i] += levers[c];
     if (with_rolling) out.own_rolling[i] += out.rolling[at] = found.rolling[c];
-    if (conduct) out.own_heat[i] += out.heat[at] = found.heat[c];
+    if (conduct) p.heat_flow[i] += out.heat[at] = found.heat[c];
     worst_overlap = std::max(worst_overlap, found.relative_overlap[c]);
   }
   return worst_overlap;
@@ -233,7 +239,7 @@ constexpr std::size_t kPairBlock = 64;
 /// read when `conduct`. Called by every thread of a team, which share the blocks (a worksharing
 /// loop, ending in a barrier), or by one thread alone.
 template <class Model, bool conduct>
-double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, NeighborList& list,
+double evaluate_pairs(Particles& p, const ContactTable& table, double dt, NeighborList& list,
                       PairForces& out, ConductanceModel conductance, const Vec3& gravity) {
   constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
@@ -258,19 +264,19 @@ double evaluate_pairs(const Particles& p, const ContactTable& table, double dt, 
   return worst_overlap;
 }
 
-/// Each particle sets its force to its own sum minus the forces of the pairs where it is the
-/// partner (in a fixed order), its torque likewise and, with conduction, its heat flow. Called
-/// like evaluate_pairs, after it.
+/// Each particle sets its force to its own sum (left in it by evaluate_pairs) minus the forces of
+/// the pairs where it is the partner (in a fixed order), its torque likewise and, with conduction,
+/// its heat flow. Called like evaluate_pairs, after it.
 template <bool with_rolling, bool conduct>
 void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
   const auto count = static_cast<std::int64_t>(p.size());
 #pragma omp for schedule(dynamic, 1024)
   for (std::int64_t signed_k = 0; signed_k < count; ++signed_k) {
     const auto k = static_cast<std::size_t>(signed_k);
-    Vec3 force = in.own_force[k];
-    Vec3 lever = in.own_lever[k];
+    Vec3 force = p.force[k];
+    Vec3 lever = p.torque[k];
     Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};
-    double heat = conduct ? in.own_heat[k] : 0.0;
+    double heat = conduct ? p.heat_flow[k] : 0.0;
     for (std::uint32_t s = list.as_partner_first[k]; s < list.as_partner_first[k + 1]; ++s) {
       force -= in.force[s];
       lever += in.lever[s];
