@@ -9,6 +9,8 @@
 //   dmls-bench-powder-bed --start lattice --steps 60000 --write-settled out.csv
 //   dmls-bench-powder-bed --start settled --tiles 10x10 --steps 200     (scaling)
 //   dmls-bench-powder-bed --start settled --steps 10000 --segments 10   (spread of the rate)
+//   dmls-bench-powder-bed --start settled --steps 10000 --segments 20 --threads 2 --paired
+//       (each segment once on 1 thread and once on 2, back to back: the speed-up, paired)
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -87,6 +89,24 @@ void print_segments(std::vector<double> rates) {
   fmt::print("\nsegments best {:.3f} M, median {:.3f} M\n", rates.back(), median);
 }
 
+/// Each segment's speed-up (its rate on `threads` threads over its rate on one, timed back to
+/// back), then the median and the quartiles: pairs made within a second of each other compare the
+/// thread counts in the same state of the machine.
+void print_speedups(const std::vector<double>& one, const std::vector<double>& many, int threads) {
+  std::vector<double> ratios;
+  fmt::print("paired segments (M particle-steps/s, 1 thread / {} threads = speed-up):", threads);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    ratios.push_back(many[k] / one[k]);
+    fmt::print(" {:.2f}/{:.2f}={:.2f}", one[k], many[k], ratios.back());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const auto quantile = [&](double q) {
+    return ratios[static_cast<std::size_t>(q * static_cast<double>(ratios.size() - 1) + 0.5)];
+  };
+  fmt::print("\nspeed-up from 1 to {} threads: median {:.2f}, quartiles {:.2f} .. {:.2f}\n",
+             threads, quantile(0.5), quantile(0.25), quantile(0.75));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,6 +119,7 @@ int main(int argc, char** argv) {
   double near_skin_fraction = DemSettings{}.near_skin_fraction;
   int threads = 1;
   bool conduction = false;
+  bool paired = false;
   CLI::App app{"DEM powder-bed benchmark (docs/performance.md)"};
   app.add_option("--start", start, "lattice or settled")
       ->check(CLI::IsMember({"lattice", "settled"}));
@@ -114,6 +135,8 @@ int main(int argc, char** argv) {
   app.add_option("--write-settled", write_settled, "write the final state to this CSV");
   app.add_flag("--conduction", conduction,
                "conduct heat every step (bed at 300 K, plate at 400 K)");
+  app.add_flag("--paired", paired,
+               "run each segment on one thread too, just before its run on --threads threads");
   CLI11_PARSE(app, argc, argv);
   int tiles_x = 1;
   int tiles_y = 1;
@@ -143,19 +166,28 @@ int main(int argc, char** argv) {
   DemSystem system(std::move(particles), {powder},
                    five_walls(tiles_x * kLength, tiles_y * kWidth, plate), settings);
 
+  const auto timed_seconds = [&](long long count) {
+    const auto segment_begin = std::chrono::steady_clock::now();
+    system.run(count);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - segment_begin).count();
+  };
+  const auto rate = [&](long long count, double time) {
+    return static_cast<double>(system.particles().size()) * static_cast<double>(count) / time / 1e6;
+  };
   std::vector<double> segment_rates;
-  const auto begin = std::chrono::steady_clock::now();
+  std::vector<double> one_thread_rates;
+  double seconds = 0.0;  // on --threads threads
   for (long long segment = 0; segment < segments; ++segment) {
     const long long segment_steps = steps * (segment + 1) / segments - steps * segment / segments;
-    const auto segment_begin = std::chrono::steady_clock::now();
-    system.run(segment_steps);
-    const double segment_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - segment_begin).count();
-    segment_rates.push_back(static_cast<double>(system.particles().size()) *
-                            static_cast<double>(segment_steps) / segment_seconds / 1e6);
+    if (paired) {
+      omp_set_num_threads(1);
+      one_thread_rates.push_back(rate(segment_steps, timed_seconds(segment_steps)));
+      omp_set_num_threads(threads);
+    }
+    const double segment_seconds = timed_seconds(segment_steps);
+    seconds += segment_seconds;
+    segment_rates.push_back(rate(segment_steps, segment_seconds));
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   const double particle_steps =
       static_cast<double>(system.particles().size()) * static_cast<double>(steps);
   const double contacts = static_cast<double>(system.contacts() + system.wall_contacts());
@@ -177,6 +209,7 @@ int main(int argc, char** argv) {
              list.pairs(), per_particle(list.pairs()), list.near_skin() * 1e6, list.selections());
   fmt::print("ns per particle-step {:.1f}\n", seconds / particle_steps * 1e9);
   if (segments > 1) print_segments(segment_rates);
+  if (paired) print_speedups(one_thread_rates, segment_rates, threads);
   if (conduction) print_heat(system);
   if (!write_settled.empty()) write_particle_csv(write_settled, system.particles());
   return 0;

@@ -102,36 +102,47 @@ void DemSystem::evaluate_step(ListState lists) {
   if (settings_.conduction) ledger_.lost_to_walls -= wall_heat_flow_ * settings_.time_step;
 }
 
-namespace {
+/// The first half kick and the drift of one particle, and how the lists stand after it moved:
+/// ListState's values 0 (current), 1 (near list stale) or 2 (stale).
+struct DemSystem::FirstHalf {
+  Particles& p;
+  const std::vector<Vec3>& built;
+  const std::vector<Vec3>& selected;
+  double dt;
+  double limit;       ///< (skin / 2)^2
+  double near_limit;  ///< (near skin / 2)^2
 
-/// How the lists stand after particle i moved: ListState's values 0 (current), 1 (near list
-/// stale) or 2 (stale).
-int list_state_after_move(const Vec3& position, const Vec3& built, const Vec3& selected,
-                          double limit, double near_limit) {
-  return norm2(position - built) > limit ? 2 : norm2(position - selected) > near_limit ? 1 : 0;
-}
-
-}  // namespace
-
-DemSystem::ListState DemSystem::kick_and_drift() {
-  const double dt = settings_.time_step;
-  const double h = 0.5 * dt;
-  Particles& p = particles_;
-  const std::vector<Vec3>& built = neighbors_.built_positions();
-  const std::vector<Vec3>& selected = neighbors_.selected_positions();
-  if (built.size() != p.size()) return ListState::stale;
-  const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();  // (skin / 2)^2
-  const double near_limit = 0.25 * neighbors_.near_skin() * neighbors_.near_skin();
-  // The lists' state is the worst any particle leaves them in (ListState is ordered).
-  int state = 0;
-  const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) reduction(max : state)
-  for (std::int64_t i = 0; i < count; ++i) {
+  int operator()(std::size_t i) const {
+    const double h = 0.5 * dt;
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
-    state = std::max(
-        state, list_state_after_move(p.position[i], built[i], selected[i], limit, near_limit));
+    return norm2(p.position[i] - built[i]) > limit           ? 2
+           : norm2(p.position[i] - selected[i]) > near_limit ? 1
+                                                             : 0;
+  }
+};
+
+DemSystem::FirstHalf DemSystem::first_half() {
+  const double skin = neighbors_.skin();
+  const double near_skin = neighbors_.near_skin();
+  return {particles_,          neighbors_.built_positions(), neighbors_.selected_positions(),
+          settings_.time_step, 0.25 * skin * skin,           0.25 * near_skin * near_skin};
+}
+
+DemSystem::ListState DemSystem::kick_and_drift() {
+  if (neighbors_.built_positions().size() != particles_.size()) return ListState::stale;
+  const FirstHalf kick_and_drift_one = first_half();
+  // The lists' state is the worst any particle leaves them in (ListState is ordered).
+  int state = 0;
+  const std::size_t count = particles_.size();
+#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) reduction(max \
+                                                                                          : state)
+  {
+    const Share share = thread_share(count);
+    for (std::size_t i = share.begin; i < share.end; ++i) {
+      state = std::max(state, kick_and_drift_one(i));
+    }
   }
   return static_cast<ListState>(state);
 }
@@ -142,45 +153,40 @@ DemSystem::ListState DemSystem::finish_kick() {
   const double h = 0.5 * dt;
   const double speed_limit = settings_.max_speed * settings_.max_speed;
   Particles& p = particles_;
-  const std::vector<Vec3>& built = neighbors_.built_positions();
-  const std::vector<Vec3>& selected = neighbors_.selected_positions();
-  const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();
-  const double near_limit = 0.25 * neighbors_.near_skin() * neighbors_.near_skin();
   if (and_next && worst_overlap_ > settings_.max_overlap_fraction) {
     finish_kick<conduct, false>();  // reports the failure with the step's end state
   }
+  const FirstHalf kick_and_drift_one = first_half();
   // A particle too fast (or not finite) at the step's end is left as it is, not kicked on, and the
   // first such particle (by index) is named as a step-by-step integration would name it.
-  const auto count = static_cast<std::int64_t>(p.size());
-  std::int64_t first_not_finite = count;
-  std::int64_t first_too_fast = count;
+  const std::size_t count = p.size();
+  std::size_t first_not_finite = count;
+  std::size_t first_too_fast = count;
   int state = 0;
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop) \
-    reduction(min                                                        \
-              : first_not_finite, first_too_fast) reduction(max          \
+#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) \
+    reduction(min                                                               \
+              : first_not_finite, first_too_fast) reduction(max                 \
                                                             : state)
-  for (std::int64_t i = 0; i < count; ++i) {
-    p.velocity[i] += p.force[i] * (h / p.mass[i]);
-    p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
-    // The heat flows were computed with the temperatures of the step's start: forward Euler.
-    if constexpr (conduct) heat_->add_energy(p, i, p.heat_flow[i] * dt, dt);
-    const double speed = norm2(p.velocity[i]);
-    if (!(speed <= speed_limit)) {  // NaN fails every comparison, so it is caught here too
-      if (!std::isfinite(norm2(p.position[i]) + speed))
-        first_not_finite = std::min(first_not_finite, i);
-      first_too_fast = std::min(first_too_fast, i);
-      continue;
-    }
-    if constexpr (and_next) {
+  {
+    const Share share = thread_share(count);
+    for (std::size_t i = share.begin; i < share.end; ++i) {
       p.velocity[i] += p.force[i] * (h / p.mass[i]);
       p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
-      p.position[i] += p.velocity[i] * dt;
-      state = std::max(
-          state, list_state_after_move(p.position[i], built[i], selected[i], limit, near_limit));
+      // The heat flows were computed with the temperatures of the step's start: forward Euler.
+      if constexpr (conduct) heat_->add_energy(p, i, p.heat_flow[i] * dt, dt);
+      const double speed = norm2(p.velocity[i]);
+      if (!(speed <= speed_limit)) {  // NaN fails every comparison, so it is caught here too
+        if (!std::isfinite(norm2(p.position[i]) + speed)) {
+          first_not_finite = std::min(first_not_finite, i);
+        }
+        first_too_fast = std::min(first_too_fast, i);
+      } else if constexpr (and_next) {
+        state = std::max(state, kick_and_drift_one(i));
+      }
     }
   }
-  if (first_not_finite < count) report_not_finite(static_cast<std::size_t>(first_not_finite));
-  if (first_too_fast < count) report_too_fast(static_cast<std::size_t>(first_too_fast));
+  if (first_not_finite < count) report_not_finite(first_not_finite);
+  if (first_too_fast < count) report_too_fast(first_too_fast);
   if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);
   return static_cast<ListState>(state);
 }

@@ -129,6 +129,8 @@ class DemSystem {
   void run_kernels();
   /// Ordered from fresh to stale: of several particles' states, the largest applies.
   enum class ListState { current = 0, near_stale = 1, stale = 2 };
+  struct FirstHalf;
+  FirstHalf first_half();
   /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
   ListState kick_and_drift();
   /// The step's clock, the lists' upkeep as `lists` says and the forces.

@@ -236,43 +236,44 @@ constexpr std::size_t kPairBlock = 64;
 
 /// Evaluates every pair of the half list in blocks of particles; returns the largest overlap
 /// relative to the smaller radius among the blocks the calling thread ran. `conductance` is only
-/// read when `conduct`. Called by every thread of a team, which share the blocks (a worksharing
-/// loop, ending in a barrier), or by one thread alone.
+/// read when `conduct`. Called by every thread of a team, each taking the blocks that start in its
+/// thread_share and all meeting at a barrier at the end, or by one thread alone.
 template <class Model, bool conduct>
 double evaluate_pairs(Particles& p, const ContactTable& table, double dt, NeighborList& list,
                       PairForces& out, ConductanceModel conductance, const Vec3& gravity) {
   constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
   const std::size_t count = p.size();
-  const auto blocks = static_cast<std::int64_t>((count + kPairBlock - 1) / kPairBlock);
   BlockContacts found;
-  // Blocks are handed out in shrinking runs (guided): the work per block varies across the bed and
-  // the cores of a virtual machine need not run at one speed, so fixed halves leave one thread
-  // waiting; but a block also writes the partner slots of particles in the next blocks, and
-  // small runs handed out in turn (dynamic, 4 blocks) put the two threads on neighbouring blocks
-  // all the time, sharing cache lines (docs/performance.md). Each block is still written by one
-  // iteration: results do not depend on who ran it.
-#pragma omp for schedule(guided, 4)
-  for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
+  // Fixed shares, not blocks handed out as threads come free: the thread that integrated and
+  // gathered a particle last step finds its data in its own core's caches. Handing blocks out
+  // dynamically or guided balanced the threads better but moved the data of most blocks between
+  // the cores every step, which cost more (docs/performance.md, session 8). Each block is still
+  // written by one thread: results do not depend on the thread count.
+  const Share share = thread_share(count);
+  const std::size_t first_block = (share.begin + kPairBlock - 1) / kPairBlock;
+  const std::size_t end_block = (share.end + kPairBlock - 1) / kPairBlock;
+  for (std::size_t b = first_block; b < end_block; ++b) {
+    const std::size_t begin = b * kPairBlock;
     const std::size_t end = std::min(begin + kPairBlock, count);
     found.collect<with_rolling, conduct>(p, list, out, begin, end);
     evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
     worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list, out,
                                                           worst_overlap);
   }
+#pragma omp barrier
   return worst_overlap;
 }
 
-/// Each particle sets its force to its own sum (left in it by evaluate_pairs) minus the forces of
-/// the pairs where it is the partner (in a fixed order), its torque likewise and, with conduction,
-/// its heat flow. Called like evaluate_pairs, after it.
+/// Each particle sets its force to its own sum (left in it by evaluate_pairs) minus the forces
+/// of the pairs where it is the partner (in a fixed order), its torque likewise and, with
+/// conduction, its heat flow. Called like evaluate_pairs, after it; each thread gathers the
+/// particles of its thread_share, with no barrier at the end: what follows in the team (the walls)
+/// works on the same shares.
 template <bool with_rolling, bool conduct>
 void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
-  const auto count = static_cast<std::int64_t>(p.size());
-#pragma omp for schedule(dynamic, 1024)
-  for (std::int64_t signed_k = 0; signed_k < count; ++signed_k) {
-    const auto k = static_cast<std::size_t>(signed_k);
+  const Share share = thread_share(p.size());
+  for (std::size_t k = share.begin; k < share.end; ++k) {
     Vec3 force = p.force[k];
     Vec3 lever = p.torque[k];
     Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};

@@ -3,6 +3,9 @@
 // waking the team exceeds the work (a two-sphere impact would otherwise run slower on two cores
 // than on one). Results do not depend on it: every loop writes each output from one iteration.
 
+#include <omp.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -10,6 +13,26 @@
 namespace dmls::engine {
 
 constexpr std::int64_t kMinParallelLoop = 2048;
+
+/// The calling thread's share [begin, end) of `count` particles: contiguous, in thread order, the
+/// sizes equal up to one (the first count % threads threads take one more), as OpenMP's
+/// schedule(static) splits a loop in libgomp. Kernels that do not loop over particles directly
+/// (the walls' candidates) take the items of the particles of this share, so that a thread works
+/// on the same particles in every kernel of a step: their data then stays in its core's caches
+/// instead of moving between cores (docs/performance.md, session 8).
+struct Share {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+inline Share thread_share(std::size_t count) {
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t size = count / threads;
+  const std::size_t larger = count % threads;
+  const std::size_t begin = thread * size + std::min(thread, larger);
+  return {begin, begin + size + (thread < larger ? 1 : 0)};
+}
 
 /// The sum of `values` in an order fixed by the data alone: fixed-size blocks summed in
 /// parallel, then the block sums in order. An OpenMP reduction would add in an order that depends

@@ -45,10 +45,11 @@ struct WallConduction {
 };
 
 /// Adds the forces of one wall to the particles in `candidates` (those that were within reach
-/// of it when the neighbour lists were built; each listed once), and with `conduct` its heat flows
-/// to their Particles::heat_flow. `heat` is only read when `conduct`. Called by every thread of a
-/// team, which share the candidates (a worksharing loop, ending in a barrier), or by one thread
-/// alone; the result covers the calling thread's candidates.
+/// of it when the neighbour lists were built; each listed once, ascending), and with `conduct` its
+/// heat flows to their Particles::heat_flow. `heat` is only read when `conduct`. Called by every
+/// thread of a team, each taking the candidates among the particles of its thread_share (so that
+/// the walls need no barrier between them), or by one thread alone. The result covers the calling
+/// thread's candidates.
 template <class Model, bool conduct, class Geometry>
 WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double dt,
                                  const WallView<Geometry>& wall,
@@ -57,10 +58,13 @@ WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double
   double worst = 0.0;
   bool exhausted = false;
   const Geometry& g = wall.geometry;
-  const auto count = static_cast<std::int64_t>(candidates.size());
-#pragma omp for schedule(static)
-  for (std::int64_t c = 0; c < count; ++c) {
-    const std::size_t i = candidates[static_cast<std::size_t>(c)];
+  const Share share = thread_share(p.size());
+  const auto first = std::lower_bound(candidates.begin(), candidates.end(), share.begin);
+  const auto last = std::lower_bound(first, candidates.end(), share.end);
+  const auto begin = static_cast<std::size_t>(first - candidates.begin());
+  const auto end = static_cast<std::size_t>(last - candidates.begin());
+  for (std::size_t c = begin; c < end; ++c) {
+    const std::size_t i = candidates[c];
     const double r = p.radius[i];
     WallTouches touches;
     exhausted = !g.touch(p.position[i] - wall.offset, r, touches) || exhausted;
@@ -93,7 +97,7 @@ WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double
     }
     if constexpr (conduct) {
       p.heat_flow[i] += from_wall;
-      (*heat.flow)[static_cast<std::size_t>(c)] = from_wall;
+      (*heat.flow)[c] = from_wall;
     }
   }
   return {worst, exhausted};
