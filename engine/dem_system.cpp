@@ -1,5 +1,7 @@
 #include "dem_system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -112,7 +114,7 @@ struct DemSystem::FirstHalf {
   double limit;       ///< (skin / 2)^2
   double near_limit;  ///< (near skin / 2)^2
 
-  int operator()(std::size_t i) const {
+  [[gnu::always_inline]] int operator()(std::size_t i) const {
     const double h = 0.5 * dt;
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
@@ -217,12 +219,16 @@ void DemSystem::run_kernels() {
   double worst = 0.0;
   bool exhausted = false;
   const bool parallel = static_cast<std::int64_t>(p.size() + wall_work) >= kMinParallelLoop;
-  // One team runs the pair, gather and wall kernels: their worksharing loops meet at barriers,
-  // and the threads are woken once per evaluation instead of once per kernel and wall.
+  pair_blocks_.reset(p.size(), kPairBlock, parallel ? omp_get_max_threads() : 1);
+  // One team runs the pair, gather and wall kernels, each thread on the particles of its
+  // thread_share as in the integration (the pair kernel: first, see BlockQueue): the threads meet
+  // once, after the pair kernel (the gather reads partner slots that any thread wrote), and are
+  // woken once per evaluation.
 #pragma omp parallel if (parallel) reduction(max : worst) reduction(|| : exhausted)
   {
     worst = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
-                                           settings_.conductance.model, settings_.gravity);
+                                           settings_.conductance.model, settings_.gravity,
+                                           pair_blocks_);
     gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_);
     const WallKernelResult walls = add_wall_forces<Model, conduct>();
     worst = std::max(worst, walls.worst_overlap);

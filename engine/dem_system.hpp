@@ -188,6 +188,7 @@ class DemSystem {
   DemSettings settings_;
   NeighborList neighbors_;
   PairForces pair_forces_;
+  BlockQueue pair_blocks_;
   std::vector<Wall> walls_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;
   std::vector<Vec3> wall_offsets_at_build_;

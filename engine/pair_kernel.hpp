@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/block_queue.hpp"
 #include "engine/contact/granular_model.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/parallel.hpp"
@@ -234,33 +235,27 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
 /// that the block's slots stay in the first-level cache until they are summed.
 constexpr std::size_t kPairBlock = 64;
 
-/// Evaluates every pair of the half list in blocks of particles; returns the largest overlap
-/// relative to the smaller radius among the blocks the calling thread ran. `conductance` is only
-/// read when `conduct`. Called by every thread of a team, each taking the blocks that start in its
-/// thread_share and all meeting at a barrier at the end, or by one thread alone.
+/// Evaluates every pair of the half list in blocks of particles, as `blocks` hands them out (reset
+/// for p.size() particles in blocks of kPairBlock); returns the largest overlap relative to the
+/// smaller radius among the blocks the calling thread ran. `conductance` is only read when
+/// `conduct`. Called by every thread of a team, which meet at a barrier at the end, or by one
+/// thread alone. Each block is written by one thread: results do not depend on the thread count.
 template <class Model, bool conduct>
 double evaluate_pairs(Particles& p, const ContactTable& table, double dt, NeighborList& list,
-                      PairForces& out, ConductanceModel conductance, const Vec3& gravity) {
+                      PairForces& out, ConductanceModel conductance, const Vec3& gravity,
+                      BlockQueue& blocks) {
   constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
   const std::size_t count = p.size();
   BlockContacts found;
-  // Fixed shares, not blocks handed out as threads come free: the thread that integrated and
-  // gathered a particle last step finds its data in its own core's caches. Handing blocks out
-  // dynamically or guided balanced the threads better but moved the data of most blocks between
-  // the cores every step, which cost more (docs/performance.md, session 8). Each block is still
-  // written by one thread: results do not depend on the thread count.
-  const Share share = thread_share(count);
-  const std::size_t first_block = (share.begin + kPairBlock - 1) / kPairBlock;
-  const std::size_t end_block = (share.end + kPairBlock - 1) / kPairBlock;
-  for (std::size_t b = first_block; b < end_block; ++b) {
+  blocks.run([&](std::size_t b) {
     const std::size_t begin = b * kPairBlock;
     const std::size_t end = std::min(begin + kPairBlock, count);
     found.collect<with_rolling, conduct>(p, list, out, begin, end);
     evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
     worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list, out,
                                                           worst_overlap);
-  }
+  });
 #pragma omp barrier
   return worst_overlap;
 }

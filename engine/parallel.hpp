@@ -14,24 +14,27 @@ namespace dmls::engine {
 
 constexpr std::int64_t kMinParallelLoop = 2048;
 
-/// The calling thread's share [begin, end) of `count` particles: contiguous, in thread order, the
-/// sizes equal up to one (the first count % threads threads take one more), as OpenMP's
-/// schedule(static) splits a loop in libgomp. Kernels that do not loop over particles directly
-/// (the walls' candidates) take the items of the particles of this share, so that a thread works
-/// on the same particles in every kernel of a step: their data then stays in its core's caches
-/// instead of moving between cores (docs/performance.md, session 8).
+/// A share [begin, end) of `count` particles for `thread` of `threads`: contiguous, in thread
+/// order, the sizes equal up to one (the first count % threads threads take one more).
 struct Share {
   std::size_t begin = 0;
   std::size_t end = 0;
 };
 
-inline Share thread_share(std::size_t count) {
-  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-  const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+inline Share share_of(std::size_t count, std::size_t thread, std::size_t threads) {
   const std::size_t size = count / threads;
   const std::size_t larger = count % threads;
   const std::size_t begin = thread * size + std::min(thread, larger);
   return {begin, begin + size + (thread < larger ? 1 : 0)};
+}
+
+/// The calling thread's share of `count` particles in its team. Every kernel of a step takes the
+/// particles of this share (the walls: their candidates among them), so that a thread works on
+/// the same particles throughout a step and from step to step: their data then stays in its
+/// core's caches instead of moving between cores (docs/performance.md, session 8).
+inline Share thread_share(std::size_t count) {
+  return share_of(count, static_cast<std::size_t>(omp_get_thread_num()),
+                  static_cast<std::size_t>(omp_get_num_threads()));
 }
 
 /// The sum of `values` in an order fixed by the data alone: fixed-size blocks summed in
