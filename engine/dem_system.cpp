@@ -138,8 +138,8 @@ DemSystem::ListState DemSystem::kick_and_drift() {
   // The lists' state is the worst any particle leaves them in (ListState is ordered).
   int state = 0;
   const std::size_t count = particles_.size();
-#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) reduction(max \
-                                                                                          : state)
+  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+#pragma omp parallel if (parallel) reduction(max : state)
   {
     const Share share = thread_share(count);
     for (std::size_t i = share.begin; i < share.end; ++i) {
@@ -165,10 +165,11 @@ DemSystem::ListState DemSystem::finish_kick() {
   std::size_t first_not_finite = count;
   std::size_t first_too_fast = count;
   int state = 0;
-#pragma omp parallel if (static_cast <std::int64_t>(count) >= kMinParallelLoop) \
-    reduction(min                                                               \
-              : first_not_finite, first_too_fast) reduction(max                 \
-                                                            : state)
+  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  // clang-format off
+#pragma omp parallel if (parallel) reduction(min : first_not_finite, first_too_fast) \
+    reduction(max : state)
+  // clang-format on
   {
     const Share share = thread_share(count);
     for (std::size_t i = share.begin; i < share.end; ++i) {
