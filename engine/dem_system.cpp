@@ -139,13 +139,14 @@ DemSystem::ListState DemSystem::kick_and_drift() {
   int state = 0;
   const std::size_t count = particles_.size();
   const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  integration_blocks_.reset(count, kIntegrationBlock, parallel ? omp_get_max_threads() : 1);
 #pragma omp parallel if (parallel) reduction(max : state)
-  {
-    const Share share = thread_share(count);
-    for (std::size_t i = share.begin; i < share.end; ++i) {
+  integration_blocks_.run([&](std::size_t b) {
+    const std::size_t end = std::min(count, (b + 1) * kIntegrationBlock);
+    for (std::size_t i = b * kIntegrationBlock; i < end; ++i) {
       state = std::max(state, kick_and_drift_one(i));
     }
-  }
+  });
   return static_cast<ListState>(state);
 }
 
@@ -166,13 +167,14 @@ DemSystem::ListState DemSystem::finish_kick() {
   std::size_t first_too_fast = count;
   int state = 0;
   const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  integration_blocks_.reset(count, kIntegrationBlock, parallel ? omp_get_max_threads() : 1);
   // clang-format off
 #pragma omp parallel if (parallel) reduction(min : first_not_finite, first_too_fast) \
     reduction(max : state)
   // clang-format on
-  {
-    const Share share = thread_share(count);
-    for (std::size_t i = share.begin; i < share.end; ++i) {
+  integration_blocks_.run([&](std::size_t b) {
+    const std::size_t end = std::min(count, (b + 1) * kIntegrationBlock);
+    for (std::size_t i = b * kIntegrationBlock; i < end; ++i) {
       p.velocity[i] += p.force[i] * (h / p.mass[i]);
       p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
       // The heat flows were computed with the temperatures of the step's start: forward Euler.
@@ -187,7 +189,7 @@ DemSystem::ListState DemSystem::finish_kick() {
         state = std::max(state, kick_and_drift_one(i));
       }
     }
-  }
+  });
   if (first_not_finite < count) report_not_finite(first_not_finite);
   if (first_too_fast < count) report_too_fast(first_too_fast);
   if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);

@@ -189,6 +189,8 @@ class DemSystem {
   NeighborList neighbors_;
   PairForces pair_forces_;
   BlockQueue pair_blocks_;
+  static constexpr std::size_t kIntegrationBlock = 512;
+  BlockQueue integration_blocks_;
   std::vector<Wall> walls_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;
   std::vector<Vec3> wall_offsets_at_build_;

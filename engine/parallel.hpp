@@ -29,9 +29,11 @@ inline Share share_of(std::size_t count, std::size_t thread, std::size_t threads
 }
 
 /// The calling thread's share of `count` particles in its team. Every kernel of a step takes the
-/// particles of this share (the walls: their candidates among them), so that a thread works on
-/// the same particles throughout a step and from step to step: their data then stays in its
-/// core's caches instead of moving between cores (docs/performance.md, session 8).
+/// particles of this share (the walls: their candidates among them; the pair kernel and the
+/// integration first, through a BlockQueue that then lets a thread help with another share), so
+/// that a thread works on the same particles throughout a step and from step to step: their data
+/// then stays in its core's caches instead of moving between cores (docs/performance.md,
+/// session 8).
 inline Share thread_share(std::size_t count) {
   return share_of(count, static_cast<std::size_t>(omp_get_thread_num()),
                   static_cast<std::size_t>(omp_get_num_threads()));
