@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -26,6 +27,8 @@ class BlockQueue {
   /// Before the team starts: `count` particles in blocks of `block_size`, for a team of up to
   /// `threads` threads.
   void reset(std::size_t count, std::size_t block_size, int threads) {
+    count_ = count;
+    block_size_ = block_size;
     threads_ = static_cast<std::size_t>(threads < 1 ? 1 : threads);
     if (capacity_ < threads_) {
       ranges_ = std::make_unique<Range[]>(threads_);
@@ -40,12 +43,17 @@ class BlockQueue {
   }
 
   /// Called by every thread of the team (or by one thread alone, which then takes every block):
-  /// calls body(block) for each block the calling thread takes.
+  /// calls body(begin, end) with the particles [begin, end) of each block the calling thread
+  /// takes.
   template <class Body>
   void run(Body&& body) {
     const auto own = static_cast<std::size_t>(omp_get_thread_num());
     std::uint64_t block = 0;
-    while (own < threads_ && take(ranges_[own], true, block)) body(static_cast<std::size_t>(block));
+    const auto visit = [&] {
+      const std::size_t begin = static_cast<std::size_t>(block) * block_size_;
+      body(begin, std::min(begin + block_size_, count_));
+    };
+    while (own < threads_ && take(ranges_[own], true, block)) visit();
     for (;;) {
       Range* busiest = nullptr;
       std::uint64_t most = 0;
@@ -57,7 +65,7 @@ class BlockQueue {
         }
       }
       if (busiest == nullptr) return;
-      if (take(*busiest, false, block)) body(static_cast<std::size_t>(block));
+      if (take(*busiest, false, block)) visit();
     }
   }
 
@@ -91,6 +99,8 @@ class BlockQueue {
   std::unique_ptr<Range[]> ranges_;
   std::size_t capacity_ = 0;
   std::size_t threads_ = 1;
+  std::size_t count_ = 0;
+  std::size_t block_size_ = 1;
 };
 
 }  // namespace dmls::engine

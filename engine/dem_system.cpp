@@ -132,20 +132,22 @@ DemSystem::FirstHalf DemSystem::first_half() {
           settings_.time_step, 0.25 * skin * skin,           0.25 * near_skin * near_skin};
 }
 
+bool DemSystem::reset_integration_blocks() {
+  const std::size_t count = particles_.size();
+  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
+  integration_blocks_.reset(count, kIntegrationBlock, parallel ? omp_get_max_threads() : 1);
+  return parallel;
+}
+
 DemSystem::ListState DemSystem::kick_and_drift() {
   if (neighbors_.built_positions().size() != particles_.size()) return ListState::stale;
   const FirstHalf kick_and_drift_one = first_half();
   // The lists' state is the worst any particle leaves them in (ListState is ordered).
   int state = 0;
-  const std::size_t count = particles_.size();
-  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
-  integration_blocks_.reset(count, kIntegrationBlock, parallel ? omp_get_max_threads() : 1);
+  const bool parallel = reset_integration_blocks();
 #pragma omp parallel if (parallel) reduction(max : state)
-  integration_blocks_.run([&](std::size_t b) {
-    const std::size_t end = std::min(count, (b + 1) * kIntegrationBlock);
-    for (std::size_t i = b * kIntegrationBlock; i < end; ++i) {
-      state = std::max(state, kick_and_drift_one(i));
-    }
+  integration_blocks_.run([&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) state = std::max(state, kick_and_drift_one(i));
   });
   return static_cast<ListState>(state);
 }
@@ -166,15 +168,13 @@ DemSystem::ListState DemSystem::finish_kick() {
   std::size_t first_not_finite = count;
   std::size_t first_too_fast = count;
   int state = 0;
-  const bool parallel = static_cast<std::int64_t>(count) >= kMinParallelLoop;
-  integration_blocks_.reset(count, kIntegrationBlock, parallel ? omp_get_max_threads() : 1);
+  const bool parallel = reset_integration_blocks();
   // clang-format off
 #pragma omp parallel if (parallel) reduction(min : first_not_finite, first_too_fast) \
     reduction(max : state)
   // clang-format on
-  integration_blocks_.run([&](std::size_t b) {
-    const std::size_t end = std::min(count, (b + 1) * kIntegrationBlock);
-    for (std::size_t i = b * kIntegrationBlock; i < end; ++i) {
+  integration_blocks_.run([&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
       p.velocity[i] += p.force[i] * (h / p.mass[i]);
       p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
       // The heat flows were computed with the temperatures of the step's start: forward Euler.

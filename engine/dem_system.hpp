@@ -131,6 +131,8 @@ class DemSystem {
   enum class ListState { current = 0, near_stale = 1, stale = 2 };
   struct FirstHalf;
   FirstHalf first_half();
+  /// Hands the particles out for an integration pass; returns whether it runs in parallel.
+  bool reset_integration_blocks();
   /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
   ListState kick_and_drift();
   /// The step's clock, the lists' upkeep as `lists` says and the forces.

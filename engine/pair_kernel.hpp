@@ -246,11 +246,8 @@ double evaluate_pairs(Particles& p, const ContactTable& table, double dt, Neighb
                       BlockQueue& blocks) {
   constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
-  const std::size_t count = p.size();
   BlockContacts found;
-  blocks.run([&](std::size_t b) {
-    const std::size_t begin = b * kPairBlock;
-    const std::size_t end = std::min(begin + kPairBlock, count);
+  blocks.run([&](std::size_t begin, std::size_t end) {
     found.collect<with_rolling, conduct>(p, list, out, begin, end);
     evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
     worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list, out,
