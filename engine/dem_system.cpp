@@ -51,7 +51,6 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
     heat_.emplace(materials_, settings_.sintering_temperature);
     opening_enthalpy_ = heat_->enthalpy(particles_);
   }
-  wall_history_.resize(particles_.size());
   rebuild();
   compute_forces();
   if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);
@@ -248,7 +247,7 @@ void DemSystem::run_kernels() {
     if (conduct && walls_[w].active(time_) && walls_[w].temperature)
       wall_heat_flow_ += deterministic_sum(wall_flows_[w]);
   }
-  wall_history_.finish_step();
+  for (WallContacts& history : wall_history_) history.finish_step();
 }
 
 template <class Model, bool conduct>
@@ -260,18 +259,18 @@ WallKernelResult DemSystem::add_wall_forces() {
     const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
     const WallKernelResult result = visit_geometry(wall, [&](const auto& geometry) {
       using Geometry = std::decay_t<decltype(geometry)>;
-      const WallView<Geometry> view{w, geometry, wall.translation(time_), wall.velocity,
+      const WallView<Geometry> view{geometry, wall.translation(time_), wall.velocity,
                                     wall.material};
       if constexpr (conduct) {
         if (wall.temperature) {
           const WallConduction heat{*wall.temperature, settings_.conductance.model,
                                     &wall_flows_[w]};
           return engine::add_wall_forces<Model, true>(particles_, table_, settings_.time_step, view,
-                                                      candidates, wall_history_, heat);
+                                                      candidates, wall_history_[w], heat);
         }
       }
       return engine::add_wall_forces<Model, false>(particles_, table_, settings_.time_step, view,
-                                                   candidates, wall_history_, {});
+                                                   candidates, wall_history_[w], {});
     });
     total.slots_exhausted = total.slots_exhausted || result.slots_exhausted;
     total.worst_overlap = std::max(total.worst_overlap, result.worst_overlap);
@@ -308,6 +307,28 @@ void DemSystem::find_wall_candidates() {
     for (std::size_t i = 0; i < near.size(); ++i) {
       if (near[i]) wall_candidates_[w].push_back(static_cast<std::uint32_t>(i));
     }
+  }
+}
+
+void DemSystem::carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,
+                                   const std::vector<std::int64_t>& slots) {
+  std::vector<std::int64_t> new_of_old(slots.empty() ? particles_.size() : 0);
+  std::iota(new_of_old.begin(), new_of_old.end(), std::int64_t{0});
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (slots[i] < 0) continue;
+    const auto old = static_cast<std::size_t>(slots[i]);
+    if (old >= new_of_old.size()) new_of_old.resize(old + 1, -1);
+    new_of_old[old] = static_cast<std::int64_t>(i);
+  }
+  wall_history_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const int touches = visit_geometry(walls_[w], [](const auto& geometry) {
+      return std::decay_t<decltype(geometry)>::kMaxTouches;
+    });
+    const std::vector<std::uint32_t> none;
+    wall_history_[w] =
+        wall_history_[w].carried(w < old_candidates.size() ? old_candidates[w] : none,
+                                 wall_candidates_[w], new_of_old, touches);
   }
 }
 
@@ -360,7 +381,7 @@ std::string DemSystem::deepest_overlap_site() const {
                "particle " + std::to_string(p.id[j]));
     }
   }
-  for_each_wall_touch([&](std::size_t w, std::uint32_t i, const WallTouch& touch) {
+  for_each_wall_touch([&](std::size_t w, std::size_t, std::uint32_t i, const WallTouch& touch) {
     consider((p.radius[i] - touch.distance) / p.radius[i], i, "wall " + std::to_string(w));
   });
   return site;
@@ -387,8 +408,9 @@ void DemSystem::rebuild() {
 void DemSystem::build_lists(const std::vector<std::int64_t>& slots) {
   neighbors_.build(particles_, slots);
   reset_pair_forces();
-  if (!slots.empty()) wall_history_.remap(slots);
+  std::vector<std::vector<std::uint32_t>> old_candidates = std::move(wall_candidates_);
   find_wall_candidates();
+  carry_wall_history(old_candidates, slots);
   if (settings_.conduction) check_thermal_step();
 }
 
@@ -561,7 +583,7 @@ std::vector<std::int64_t> DemSystem::sort_spatially() {
 
 std::size_t DemSystem::wall_contacts() const {
   std::size_t count = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i) count += wall_history_.active(i);
+  for (const WallContacts& history : wall_history_) count += history.active();
   return count;
 }
 
@@ -597,15 +619,16 @@ EnergyBudget DemSystem::energy() const {
 
 void DemSystem::add_wall_energy(EnergyBudget& e) const {
   const Particles& p = particles_;
-  for_each_wall_touch([&](std::size_t w, std::uint32_t i, const WallTouch& touch) {
-    const double overlap = p.radius[i] - touch.distance;
-    if (overlap <= 0.0) return;
-    const ContactCoefficients& c = table_(p.material[i], walls_[w].material);
-    const double root = std::sqrt(p.radius[i] * overlap);
-    const Vec3 shear = wall_history_.previous(i, WallContacts::key(w, touch.feature));
-    e.elastic += 8.0 / 15.0 * c.effective_modulus * root * overlap * overlap;
-    e.elastic += 0.5 * 8.0 * c.effective_shear_modulus * root * norm2(shear);
-  });
+  for_each_wall_touch(
+      [&](std::size_t w, std::size_t candidate, std::uint32_t i, const WallTouch& touch) {
+        const double overlap = p.radius[i] - touch.distance;
+        if (overlap <= 0.0) return;
+        const ContactCoefficients& c = table_(p.material[i], walls_[w].material);
+        const double root = std::sqrt(p.radius[i] * overlap);
+        const Vec3 shear = wall_history_[w].previous(candidate, touch.feature);
+        e.elastic += 8.0 / 15.0 * c.effective_modulus * root * overlap * overlap;
+        e.elastic += 0.5 * 8.0 * c.effective_shear_modulus * root * norm2(shear);
+      });
 }
 
 }  // namespace dmls::engine

@@ -142,8 +142,9 @@ class DemSystem {
   /// next step's first half kick and drift and returns the lists' state as kick_and_drift.
   template <bool conduct, bool and_next>
   ListState finish_kick();
-  /// Calls visit(wall index, particle, touch) for every touch of an active wall with one of its
-  /// candidates at the current positions (diagnostics and energy, not the force kernels).
+  /// Calls visit(wall index, candidate index, particle, touch) for every touch of an active wall
+  /// with one of its candidates at the current positions (diagnostics and energy, not the force
+  /// kernels).
   template <class Visit>
   void for_each_wall_touch(Visit&& visit) const {
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -151,10 +152,12 @@ class DemSystem {
       if (!wall.active(time_)) continue;
       visit_geometry(wall, [&](const auto& geometry) {
         WallTouches touches;
-        for (const std::uint32_t i : wall_candidates_[w]) {
+        const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+        for (std::size_t c = 0; c < candidates.size(); ++c) {
+          const std::uint32_t i = candidates[c];
           geometry.touch(particles_.position[i] - wall.translation(time_), particles_.radius[i],
                          touches);
-          for (int t = 0; t < touches.count; ++t) visit(w, i, touches.items[t]);
+          for (int t = 0; t < touches.count; ++t) visit(w, c, i, touches.items[t]);
         }
       });
     }
@@ -170,6 +173,10 @@ class DemSystem {
   void reset_pair_forces();
   void require_material(std::int32_t material, const char* owner) const;
   void find_wall_candidates();
+  /// Carries each wall's contact history from its candidates before find_wall_candidates to the
+  /// new ones; `slots` maps new to old particle indices (-1: new; empty: unchanged).
+  void carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,
+                          const std::vector<std::int64_t>& slots);
   /// The wall kernels, called by every thread of run_kernels' team; the result covers the
   /// calling thread's share.
   template <class Model, bool conduct>
@@ -196,7 +203,7 @@ class DemSystem {
   std::vector<Wall> walls_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;
   std::vector<Vec3> wall_offsets_at_build_;
-  WallContacts wall_history_;
+  std::vector<WallContacts> wall_history_;  ///< per wall, per candidate
   std::vector<Departure> departures_;
   std::optional<ParticleHeat> heat_;  ///< with conduction only
   HeatLedger ledger_;

@@ -1,44 +1,52 @@
 #include "wall_contacts.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 namespace dmls::engine {
 
-void WallContacts::resize(std::size_t particles) {
-  const std::size_t slots = particles * kSlots;
-  previous_key_.assign(slots, 0);
-  current_key_.assign(slots, 0);
-  previous_shear_.assign(slots, Vec3{});
-  current_shear_.assign(slots, Vec3{});
-  previous_count_.assign(particles, 0);
-  current_count_.assign(particles, 0);
-}
+WallContacts::WallContacts(std::size_t candidates, int slots)
+    : slots_(static_cast<std::size_t>(slots)),
+      previous_feature_(candidates * slots_, 0),
+      current_feature_(candidates * slots_, 0),
+      previous_shear_(candidates * slots_),
+      current_shear_(candidates * slots_),
+      previous_count_(candidates, 0),
+      current_count_(candidates, 0) {}
 
 void WallContacts::finish_step() {
-  previous_key_.swap(current_key_);
+  previous_feature_.swap(current_feature_);
   previous_shear_.swap(current_shear_);
   previous_count_.swap(current_count_);
   std::fill(current_count_.begin(), current_count_.end(), std::uint8_t{0});
 }
 
-void WallContacts::remap(const std::vector<std::int64_t>& previous_slot) {
-  const std::size_t n = previous_slot.size();
-  std::vector<std::uint64_t> keys(n * kSlots, 0);
-  std::vector<Vec3> shears(n * kSlots);
-  std::vector<std::uint8_t> counts(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (previous_slot[i] < 0) continue;
-    const auto old = static_cast<std::size_t>(previous_slot[i]);
-    counts[i] = previous_count_[old];
-    std::copy_n(previous_key_.begin() + old * kSlots, kSlots, keys.begin() + i * kSlots);
-    std::copy_n(previous_shear_.begin() + old * kSlots, kSlots, shears.begin() + i * kSlots);
+WallContacts WallContacts::carried(const std::vector<std::uint32_t>& old_candidates,
+                                   const std::vector<std::uint32_t>& new_candidates,
+                                   const std::vector<std::int64_t>& new_of_old, int slots) const {
+  WallContacts next(new_candidates.size(), slots);
+  for (std::size_t old = 0; old < previous_count_.size(); ++old) {
+    if (previous_count_[old] == 0) continue;
+    const std::uint32_t particle = old_candidates[old];
+    const std::int64_t moved = particle < new_of_old.size() ? new_of_old[particle] : -1;
+    if (moved < 0) continue;
+    const auto at =
+        std::lower_bound(new_candidates.begin(), new_candidates.end(), std::uint32_t(moved));
+    if (at == new_candidates.end() || *at != moved) continue;
+    const auto c = static_cast<std::size_t>(at - new_candidates.begin());
+    const std::size_t count = std::min<std::size_t>(previous_count_[old], next.slots_);
+    for (std::size_t s = 0; s < count; ++s) {
+      next.current_feature_[c * next.slots_ + s] = previous_feature_[old * slots_ + s];
+      next.current_shear_[c * next.slots_ + s] = previous_shear_[old * slots_ + s];
+    }
+    next.current_count_[c] = static_cast<std::uint8_t>(count);
   }
-  previous_key_.swap(keys);
-  previous_shear_.swap(shears);
-  previous_count_.swap(counts);
-  current_key_.assign(n * kSlots, 0);
-  current_shear_.assign(n * kSlots, Vec3{});
-  current_count_.assign(n, 0);
+  next.finish_step();
+  return next;
+}
+
+std::size_t WallContacts::active() const {
+  return std::accumulate(previous_count_.begin(), previous_count_.end(), std::size_t{0});
 }
 
 }  // namespace dmls::engine

@@ -1,10 +1,15 @@
 #pragma once
-// The tangential history of particle-wall contacts.
+// The tangential history of one wall's contacts.
 //
-// Each particle keeps up to kSlots contacts with wall features, keyed by (wall, feature). The
-// kernel reads the history of the previous step and writes that of this step into a second
-// buffer (a contact that did not recur has ended); the buffers are swapped after all walls.
-// The arrays follow the particles when they are reordered or removed.
+// The history is kept per candidate of the wall (the particles within reach of it when the lists
+// were built, in the order of the candidate list), with room for as many contacts as the geometry
+// reports at once (a plane's candidates need one slot, a mesh's up to WallTouches::kCapacity),
+// keyed by the touched feature. The kernel reads the previous step's history of a candidate and
+// writes this step's into a second buffer at the same place (a contact that did not recur has
+// ended); the buffers are swapped after the step. Compact and in candidate order, so the kernel
+// reads it as it walks the candidates; a history per particle with slots for all walls took a
+// cache miss per candidate, most of the wall kernel's time. When the candidate lists are rebuilt
+// the history follows its particles into the new list.
 
 #include <cstdint>
 #include <vector>
@@ -15,40 +20,43 @@ namespace dmls::engine {
 
 class WallContacts {
  public:
-  static constexpr int kSlots = 8;
+  WallContacts() = default;
+  /// An empty history for `candidates` candidates with `slots` contacts each.
+  WallContacts(std::size_t candidates, int slots);
 
-  /// Key of a contact with `feature` of wall number `wall`.
-  static std::uint64_t key(std::size_t wall, std::uint32_t feature) {
-    return (static_cast<std::uint64_t>(wall) << 32) | feature;
-  }
-
-  void resize(std::size_t particles);
-  /// The shear of the previous step's contact `contact_key` of particle i, or zero. Inline: the
+  /// The shear of the previous step's contact of candidate c with `feature`, or zero. Inline: the
   /// wall kernel calls it for every touch.
-  Vec3 previous(std::size_t i, std::uint64_t contact_key) const {
-    const std::size_t base = i * kSlots;
-    for (std::size_t s = 0; s < previous_count_[i]; ++s) {
-      if (previous_key_[base + s] == contact_key) return previous_shear_[base + s];
+  Vec3 previous(std::size_t c, std::uint32_t feature) const {
+    const std::size_t base = c * slots_;
+    for (std::size_t s = 0; s < previous_count_[c]; ++s) {
+      if (previous_feature_[base + s] == feature) return previous_shear_[base + s];
     }
     return {};
   }
-  /// Records this step's contact of particle i; false when all slots are used.
-  bool record(std::size_t i, std::uint64_t contact_key, const Vec3& shear) {
-    if (current_count_[i] == kSlots) return false;
-    const std::size_t slot = i * kSlots + current_count_[i]++;
-    current_key_[slot] = contact_key;
+  /// Records this step's contact of candidate c; false when all its slots are used (the
+  /// geometry reported more touches than it declares).
+  bool record(std::size_t c, std::uint32_t feature, const Vec3& shear) {
+    if (current_count_[c] == slots_) return false;
+    const std::size_t slot = c * slots_ + current_count_[c]++;
+    current_feature_[slot] = feature;
     current_shear_[slot] = shear;
     return true;
   }
   /// Makes this step's contacts the previous ones and starts an empty step.
   void finish_step();
-  /// Keeps particle slots as `previous_slot` says (new index -> old index, -1: new particle).
-  void remap(const std::vector<std::int64_t>& previous_slot);
+  /// This history for a new candidate list of the wall, with `slots` contacts per candidate.
+  /// `new_of_old` maps the particle indices of `old_candidates` to those of `new_candidates` (-1
+  /// or beyond its end: gone). A contact whose particle is no longer a candidate has ended.
+  WallContacts carried(const std::vector<std::uint32_t>& old_candidates,
+                       const std::vector<std::uint32_t>& new_candidates,
+                       const std::vector<std::int64_t>& new_of_old, int slots) const;
 
-  std::size_t active(std::size_t i) const { return previous_count_[i]; }
+  /// The contacts of the previous step.
+  std::size_t active() const;
 
  private:
-  std::vector<std::uint64_t> previous_key_, current_key_;
+  std::size_t slots_ = 0;
+  std::vector<std::uint32_t> previous_feature_, current_feature_;
   std::vector<Vec3> previous_shear_, current_shear_;
   std::vector<std::uint8_t> previous_count_, current_count_;
 };

@@ -23,13 +23,12 @@ namespace dmls::engine {
 
 struct WallKernelResult {
   double worst_overlap = 0.0;    ///< relative to the radius
-  bool slots_exhausted = false;  ///< more touches than WallContacts::kSlots or WallTouches holds
+  bool slots_exhausted = false;  ///< more touches than the geometry declares or WallTouches holds
 };
 
-/// One wall as the kernel needs it: number, geometry, position and material.
+/// One wall as the kernel needs it: geometry, position and material.
 template <class Geometry>
 struct WallView {
-  std::size_t index = 0;
   const Geometry& geometry;
   Vec3 offset;    ///< translation of the wall's frame
   Vec3 velocity;  ///< of the wall's material at the contact
@@ -45,7 +44,8 @@ struct WallConduction {
 };
 
 /// Adds the forces of one wall to the particles in `candidates` (those that were within reach
-/// of it when the neighbour lists were built; each listed once, ascending), and with `conduct` its
+/// of it when the neighbour lists were built; each listed once, ascending), whose contact history
+/// `history` holds, and with `conduct` its
 /// heat flows to their Particles::heat_flow. `heat` is only read when `conduct`. Called by every
 /// thread of a team, each taking the candidates among the particles of its thread_share (so that
 /// the walls need no barrier between them), or by one thread alone. The result covers the calling
@@ -63,10 +63,10 @@ WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double
   const auto last = std::lower_bound(first, candidates.end(), share.end);
   const auto begin = static_cast<std::size_t>(first - candidates.begin());
   const auto end = static_cast<std::size_t>(last - candidates.begin());
+  WallTouches touches;  // out of the loop: its construction zeroes all its items
   for (std::size_t c = begin; c < end; ++c) {
     const std::size_t i = candidates[c];
     const double r = p.radius[i];
-    WallTouches touches;
     exhausted = !g.touch(p.position[i] - wall.offset, r, touches) || exhausted;
     double from_wall = 0.0;
     for (int t = 0; t < touches.count; ++t) {
@@ -81,11 +81,10 @@ WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double
       q.relative_velocity = p.velocity[i] - wall.velocity;
       q.spin_sum = p.angular_velocity[i] * r;
       q.relative_spin = p.angular_velocity[i];
-      const std::uint64_t key = WallContacts::key(wall.index, touch.feature);
-      Vec3 shear = history.previous(i, key);
+      Vec3 shear = history.previous(c, touch.feature);
       const ContactCoefficients& coefficients = table(p.material[i], wall.material);
       const ContactForce f = Model::evaluate(coefficients, q, dt, shear);
-      exhausted = !history.record(i, key, shear) || exhausted;
+      exhausted = !history.record(c, touch.feature, shear) || exhausted;
       p.force[i] += f.force;
       p.torque[i] += cross(q.normal, f.tangential) * (-r) + f.rolling_torque;
       worst = std::max(worst, overlap / r);

@@ -11,6 +11,7 @@ add_executable(dmls_engine_tests
   engine/test_dem_system.cpp
   engine/test_neighbor_list.cpp
   engine/test_block_queue.cpp
+  engine/test_wall_contacts.cpp
   engine/test_coupled_conduction.cpp
 )
 add_subdirectory(walls)

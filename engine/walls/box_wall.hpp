@@ -20,6 +20,10 @@ namespace dmls::engine {
 /// history follows the feature it is on. 13 (the interior) is never reported.
 class BoxWall {
  public:
+  /// The most touches one call of touch() reports: a container thinner than a particle touches
+  /// all six faces (the slots of a candidate's wall history).
+  static constexpr int kMaxTouches = 6;
+
   /// Throws std::invalid_argument unless max exceeds min in every axis.
   BoxWall(const Vec3& min, const Vec3& max, Containment role);
 

@@ -17,6 +17,9 @@ namespace dmls::engine {
 /// contact history there.
 class CylinderWall {
  public:
+  /// The most touches one call of touch() reports (the slots of a candidate's wall history).
+  static constexpr int kMaxTouches = 1;
+
   static constexpr std::uint32_t kLateral = walls_detail::MeridianSegment::kSurface;
   static constexpr std::uint32_t kRim0 = walls_detail::MeridianSegment::kRim0;
   static constexpr std::uint32_t kRim1 = walls_detail::MeridianSegment::kRim1;

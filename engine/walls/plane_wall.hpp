@@ -11,6 +11,9 @@ namespace dmls::engine {
 /// wall moving onto a particle) gets a negative distance and is pushed back rather than lost.
 class PlaneWall {
  public:
+  /// The most touches one call of touch() reports (the slots of a candidate's wall history).
+  static constexpr int kMaxTouches = 1;
+
   /// `normal` points into the domain; it is normalised here. Throws std::invalid_argument for a
   /// zero or non-finite normal.
   PlaneWall(const Vec3& point, const Vec3& normal);

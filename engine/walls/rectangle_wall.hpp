@@ -14,6 +14,9 @@ namespace dmls::engine {
 /// within / above the half-extent along that axis (4 is the face).
 class RectangleWall {
  public:
+  /// The most touches one call of touch() reports (the slots of a candidate's wall history).
+  static constexpr int kMaxTouches = 1;
+
   /// `axis_u` and `axis_v` span the plane and are normalised here; their half-extents are
   /// measured along them. Throws std::invalid_argument for zero, non-orthogonal axes or
   /// non-positive half-extents.

@@ -28,6 +28,9 @@ namespace dmls::engine {
 /// sphere resting on a flat mesh feels one face contact, equal to a plane's, wherever it is.
 class TriangleMesh {
  public:
+  /// The most touches one call of touch() reports (the slots of a candidate's wall history).
+  static constexpr int kMaxTouches = WallTouches::kCapacity;
+
   /// Builds the mesh from a triangle soup: corners[3k], corners[3k+1], corners[3k+2] are the
   /// corners of triangle k. Corners closer than 1e-6 of the bounding-box diagonal are welded
   /// into one vertex. Throws std::invalid_argument, with `name` (the file) in the message, for
