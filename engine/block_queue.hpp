@@ -15,7 +15,7 @@
 namespace dmls::engine {
 
 /// Hands out the blocks of a loop (blocks of `block_size` particles) to the threads of a team.
-/// Thread t first takes, from the front, the blocks that start in its thread_share of the
+/// Thread t first takes, from the front, the blocks that start in its share (share_of) of the
 /// particles, so that it works on the particles whose data its core's caches hold from the other
 /// kernels; a thread whose blocks are done takes blocks from the back of the share with the most
 /// left. A core that runs slower (a virtual machine's cores need not run at one speed) or a share

@@ -221,20 +221,24 @@ void DemSystem::run_kernels() {
   double worst = 0.0;
   bool exhausted = false;
   const bool parallel = static_cast<std::int64_t>(p.size() + wall_work) >= kMinParallelLoop;
-  pair_blocks_.reset(p.size(), kPairBlock, parallel ? omp_get_max_threads() : 1);
-  // One team runs the pair, gather and wall kernels, each thread on the particles of its
-  // thread_share as in the integration (the pair kernel: first, see BlockQueue): the threads meet
-  // once, after the pair kernel (the gather reads partner slots that any thread wrote), and are
-  // woken once per evaluation.
+  const int team = parallel ? omp_get_max_threads() : 1;
+  pair_blocks_.reset(p.size(), kPairBlock, team);
+  gather_blocks_.reset(p.size(), kGatherBlock, team);
+  // One team runs the pair, gather and wall kernels, each thread first on the particles of its
+  // share as in the integration (see BlockQueue): the threads meet once, after the pair kernel
+  // (the gather reads partner slots that any thread wrote), and are woken once per evaluation. A
+  // block's walls follow its gather, so walls and gather share the balancing.
 #pragma omp parallel if (parallel) reduction(max : worst) reduction(|| : exhausted)
   {
     worst = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
                                            settings_.conductance.model, settings_.gravity,
                                            pair_blocks_);
-    gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_);
-    const WallKernelResult walls = add_wall_forces<Model, conduct>();
-    worst = std::max(worst, walls.worst_overlap);
-    exhausted = walls.slots_exhausted;
+    gather_blocks_.run([&](std::size_t begin, std::size_t end) {
+      gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_, begin, end);
+      const WallKernelResult walls = add_wall_forces<Model, conduct>(begin, end);
+      worst = std::max(worst, walls.worst_overlap);
+      exhausted = exhausted || walls.slots_exhausted;
+    });
   }
   if (exhausted) {
     throw SimulationError(
@@ -251,7 +255,7 @@ void DemSystem::run_kernels() {
 }
 
 template <class Model, bool conduct>
-WallKernelResult DemSystem::add_wall_forces() {
+WallKernelResult DemSystem::add_wall_forces(std::size_t begin, std::size_t end) {
   WallKernelResult total;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
@@ -266,11 +270,12 @@ WallKernelResult DemSystem::add_wall_forces() {
           const WallConduction heat{*wall.temperature, settings_.conductance.model,
                                     &wall_flows_[w]};
           return engine::add_wall_forces<Model, true>(particles_, table_, settings_.time_step, view,
-                                                      candidates, wall_history_[w], heat);
+                                                      candidates, wall_history_[w], heat, begin,
+                                                      end);
         }
       }
       return engine::add_wall_forces<Model, false>(particles_, table_, settings_.time_step, view,
-                                                   candidates, wall_history_[w], {});
+                                                   candidates, wall_history_[w], {}, begin, end);
     });
     total.slots_exhausted = total.slots_exhausted || result.slots_exhausted;
     total.worst_overlap = std::max(total.worst_overlap, result.worst_overlap);

@@ -177,10 +177,9 @@ class DemSystem {
   /// new ones; `slots` maps new to old particle indices (-1: new; empty: unchanged).
   void carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,
                           const std::vector<std::int64_t>& slots);
-  /// The wall kernels, called by every thread of run_kernels' team; the result covers the
-  /// calling thread's share.
+  /// The wall kernels for the particles [begin, end), called by the thread that gathered them.
   template <class Model, bool conduct>
-  WallKernelResult add_wall_forces();
+  WallKernelResult add_wall_forces(std::size_t begin, std::size_t end);
   bool walls_moved_half_skin() const;
   void add_wall_energy(EnergyBudget& e) const;
   std::vector<std::int64_t> remove_departed();
@@ -200,6 +199,8 @@ class DemSystem {
   BlockQueue pair_blocks_;
   static constexpr std::size_t kIntegrationBlock = 512;
   BlockQueue integration_blocks_;
+  static constexpr std::size_t kGatherBlock = 512;
+  BlockQueue gather_blocks_;  ///< the gather and the walls
   std::vector<Wall> walls_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;
   std::vector<Vec3> wall_offsets_at_build_;

@@ -257,15 +257,14 @@ double evaluate_pairs(Particles& p, const ContactTable& table, double dt, Neighb
   return worst_overlap;
 }
 
-/// Each particle sets its force to its own sum (left in it by evaluate_pairs) minus the forces
-/// of the pairs where it is the partner (in a fixed order), its torque likewise and, with
-/// conduction, its heat flow. Called like evaluate_pairs, after it; each thread gathers the
-/// particles of its thread_share, with no barrier at the end: what follows in the team (the walls)
-/// works on the same shares.
+/// Each particle of [begin, end) sets its force to its own sum (left in it by evaluate_pairs)
+/// minus the forces of the pairs where it is the partner (in a fixed order), its torque likewise
+/// and, with conduction, its heat flow. After evaluate_pairs (the partner slots of a particle may
+/// have been written by any thread); any thread may gather any range.
 template <bool with_rolling, bool conduct>
-void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in) {
-  const Share share = thread_share(p.size());
-  for (std::size_t k = share.begin; k < share.end; ++k) {
+void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in, std::size_t begin,
+                  std::size_t end) {
+  for (std::size_t k = begin; k < end; ++k) {
     Vec3 force = p.force[k];
     Vec3 lever = p.torque[k];
     Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};

@@ -3,8 +3,6 @@
 // waking the team exceeds the work (a two-sphere impact would otherwise run slower on two cores
 // than on one). Results do not depend on it: every loop writes each output from one iteration.
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +13,11 @@ namespace dmls::engine {
 constexpr std::int64_t kMinParallelLoop = 2048;
 
 /// A share [begin, end) of `count` particles for `thread` of `threads`: contiguous, in thread
-/// order, the sizes equal up to one (the first count % threads threads take one more).
+/// order, the sizes equal up to one (the first count % threads threads take one more). Every
+/// kernel of a step hands each thread the particles of its share first (through a BlockQueue,
+/// which then lets a thread help with another share), so that a thread works on the same
+/// particles throughout a step and from step to step: their data then stays in its core's caches
+/// instead of moving between cores (docs/performance.md, session 8).
 struct Share {
   std::size_t begin = 0;
   std::size_t end = 0;
@@ -26,17 +28,6 @@ inline Share share_of(std::size_t count, std::size_t thread, std::size_t threads
   const std::size_t larger = count % threads;
   const std::size_t begin = thread * size + std::min(thread, larger);
   return {begin, begin + size + (thread < larger ? 1 : 0)};
-}
-
-/// The calling thread's share of `count` particles in its team. Every kernel of a step takes the
-/// particles of this share (the walls: their candidates among them; the pair kernel and the
-/// integration first, through a BlockQueue that then lets a thread help with another share), so
-/// that a thread works on the same particles throughout a step and from step to step: their data
-/// then stays in its core's caches instead of moving between cores (docs/performance.md,
-/// session 8).
-inline Share thread_share(std::size_t count) {
-  return share_of(count, static_cast<std::size_t>(omp_get_thread_num()),
-                  static_cast<std::size_t>(omp_get_num_threads()));
 }
 
 /// The sum of `values` in an order fixed by the data alone: fixed-size blocks summed in

@@ -13,7 +13,6 @@
 
 #include "engine/contact/contact_coefficients.hpp"
 #include "engine/contact/granular_model.hpp"
-#include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/thermal/conductance.hpp"
 #include "engine/wall_contacts.hpp"
@@ -43,24 +42,22 @@ struct WallConduction {
   std::vector<double>* flow = nullptr;
 };
 
-/// Adds the forces of one wall to the particles in `candidates` (those that were within reach
-/// of it when the neighbour lists were built; each listed once, ascending), whose contact history
-/// `history` holds, and with `conduct` its
-/// heat flows to their Particles::heat_flow. `heat` is only read when `conduct`. Called by every
-/// thread of a team, each taking the candidates among the particles of its thread_share (so that
-/// the walls need no barrier between them), or by one thread alone. The result covers the calling
-/// thread's candidates.
+/// Adds the forces of one wall to the particles of [begin, end) among its `candidates` (those
+/// that were within reach of it when the neighbour lists were built; each listed once,
+/// ascending), whose contact history `history` holds, and with `conduct` its heat flows to their
+/// Particles::heat_flow. `heat` is only read when `conduct`. Threads may run disjoint ranges at
+/// once; the result covers the range.
 template <class Model, bool conduct, class Geometry>
 WallKernelResult add_wall_forces(Particles& p, const ContactTable& table, double dt,
                                  const WallView<Geometry>& wall,
                                  const std::vector<std::uint32_t>& candidates,
-                                 WallContacts& history, const WallConduction& heat) {
+                                 WallContacts& history, const WallConduction& heat,
+                                 std::size_t particles_begin, std::size_t particles_end) {
   double worst = 0.0;
   bool exhausted = false;
   const Geometry& g = wall.geometry;
-  const Share share = thread_share(p.size());
-  const auto first = std::lower_bound(candidates.begin(), candidates.end(), share.begin);
-  const auto last = std::lower_bound(first, candidates.end(), share.end);
+  const auto first = std::lower_bound(candidates.begin(), candidates.end(), particles_begin);
+  const auto last = std::lower_bound(first, candidates.end(), particles_end);
   const auto begin = static_cast<std::size_t>(first - candidates.begin());
   const auto end = static_cast<std::size_t>(last - candidates.begin());
   WallTouches touches;  // out of the loop: its construction zeroes all its items
