@@ -10,10 +10,12 @@
 //   dmls-bench-powder-bed --start settled --tiles 10x10 --steps 200     (scaling)
 //   dmls-bench-powder-bed --start settled --steps 10000 --segments 10   (spread of the rate)
 //   dmls-bench-powder-bed --start settled --steps 10000 --segments 20 --threads 2 --paired
-//       (each segment once on 1 thread and once on 2, back to back: the speed-up, paired)
+//       (each segment on 1 thread pinned to each of 2 cores, then on 2 threads, back to back:
+//       the speed-up, paired, against the mean and the faster of the cores)
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <sched.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -89,22 +91,61 @@ void print_segments(std::vector<double> rates) {
   fmt::print("\nsegments best {:.3f} M, median {:.3f} M\n", rates.back(), median);
 }
 
-/// Each segment's speed-up (its rate on `threads` threads over its rate on one, timed back to
-/// back), then the median and the quartiles: pairs made within a second of each other compare the
-/// thread counts in the same state of the machine.
-void print_speedups(const std::vector<double>& one, const std::vector<double>& many, int threads) {
-  std::vector<double> ratios;
-  fmt::print("paired segments (M particle-steps/s, 1 thread / {} threads = speed-up):", threads);
-  for (std::size_t k = 0; k < one.size(); ++k) {
-    ratios.push_back(many[k] / one[k]);
-    fmt::print(" {:.2f}/{:.2f}={:.2f}", one[k], many[k], ratios.back());
-  }
-  std::sort(ratios.begin(), ratios.end());
+/// The median and the quartiles of `values`.
+std::string quartiles(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
   const auto quantile = [&](double q) {
-    return ratios[static_cast<std::size_t>(q * static_cast<double>(ratios.size() - 1) + 0.5)];
+    return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
   };
-  fmt::print("\nspeed-up from 1 to {} threads: median {:.2f}, quartiles {:.2f} .. {:.2f}\n",
-             threads, quantile(0.5), quantile(0.25), quantile(0.75));
+  return fmt::format("median {:.2f}, quartiles {:.2f} .. {:.2f}", quantile(0.5), quantile(0.25),
+                     quantile(0.75));
+}
+
+/// Each segment's speed-up: its rate on `threads` threads over its rates on one thread pinned to
+/// each core (`one[k][c]`), timed back to back, against the mean and against the faster core;
+/// then their medians and quartiles. Pairs made within a second of each other compare the thread
+/// counts in the same state of the machine, and the cores' own rates show when they do not run at
+/// one speed (a virtual machine's need not), when a speed-up against one of them is not the
+/// parallel efficiency.
+void print_speedups(const std::vector<std::vector<double>>& one, const std::vector<double>& many,
+                    int threads) {
+  std::vector<double> of_mean, of_fastest;
+  fmt::print("paired segments (M particle-steps/s, 1 thread on each core / {} threads):", threads);
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    double sum = 0.0, fastest = 0.0;
+    for (const double rate : one[k]) {
+      fmt::print(" {:.2f}", rate);
+      sum += rate;
+      fastest = std::max(fastest, rate);
+    }
+    fmt::print(" / {:.2f};", many[k]);
+    of_mean.push_back(many[k] / (sum / static_cast<double>(one[k].size())));
+    of_fastest.push_back(many[k] / fastest);
+  }
+  fmt::print("\nspeed-up from 1 to {} threads, against the cores' mean: {}\n", threads,
+             quartiles(of_mean));
+  fmt::print("speed-up from 1 to {} threads, against the faster core: {}\n", threads,
+             quartiles(of_fastest));
+}
+
+/// The cores this process may run on.
+std::vector<int> allowed_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cores;
+  if (sched_getaffinity(0, sizeof(set), &set) != 0) return cores;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) cores.push_back(c);
+  }
+  return cores;
+}
+
+/// Pins the calling thread to `cores`; returns false if the system refused.
+bool pin_to(const std::vector<int>& cores) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (const int c : cores) CPU_SET(c, &set);
+  return sched_setaffinity(0, sizeof(set), &set) == 0;
 }
 
 }  // namespace
@@ -136,7 +177,8 @@ int main(int argc, char** argv) {
   app.add_flag("--conduction", conduction,
                "conduct heat every step (bed at 300 K, plate at 400 K)");
   app.add_flag("--paired", paired,
-               "run each segment on one thread too, just before its run on --threads threads");
+               "run each segment on one thread pinned to each of --threads cores too, just "
+               "before its run on --threads threads");
   CLI11_PARSE(app, argc, argv);
   int tiles_x = 1;
   int tiles_y = 1;
@@ -149,6 +191,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   omp_set_num_threads(threads);
+  const std::vector<int> cores = allowed_cores();
+  if (paired && cores.size() < static_cast<std::size_t>(threads)) {
+    std::fprintf(stderr, "--paired: %d threads but %zu cores to pin one-thread runs to\n", threads,
+                 cores.size());
+    return 2;
+  }
 
   const Particles bed = read_particle_csv(fmt::format("{}/{}_14580.csv", data_dir, start),
                                           {7800.0, kBedTemperature, 0});
@@ -175,13 +223,23 @@ int main(int argc, char** argv) {
     return static_cast<double>(system.particles().size()) * static_cast<double>(count) / time / 1e6;
   };
   std::vector<double> segment_rates;
-  std::vector<double> one_thread_rates;
-  double seconds = 0.0;  // on --threads threads
+  std::vector<std::vector<double>> one_thread_rates;  // per segment, per core
+  double seconds = 0.0;                               // on --threads threads
   for (long long segment = 0; segment < segments; ++segment) {
     const long long segment_steps = steps * (segment + 1) / segments - steps * segment / segments;
     if (paired) {
+      // Only the calling thread is pinned: the team's other threads were started (unpinned) when
+      // the system was built, and the pinning is undone before the run on --threads threads.
       omp_set_num_threads(1);
-      one_thread_rates.push_back(rate(segment_steps, timed_seconds(segment_steps)));
+      one_thread_rates.emplace_back();
+      for (int c = 0; c < threads; ++c) {
+        if (!pin_to({cores[static_cast<std::size_t>(c)]})) {
+          std::fprintf(stderr, "--paired: cannot pin to core %d\n", cores[c]);
+          return 2;
+        }
+        one_thread_rates.back().push_back(rate(segment_steps, timed_seconds(segment_steps)));
+      }
+      pin_to(cores);
       omp_set_num_threads(threads);
     }
     const double segment_seconds = timed_seconds(segment_steps);
