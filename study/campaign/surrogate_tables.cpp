@@ -56,11 +56,17 @@ reports::CsvTable loo_table(const optimizer::Surrogate& model) {
   return table;
 }
 
+/// The even steps and the held point itself: a kriging model can dip sharply between two steps
+/// at a data point, and the curve must pass through the optimum the plot marks.
 reports::CsvTable slice_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
                               Eigen::Index factor) {
-  Eigen::MatrixXd steps(kSliceSteps, 1);
-  for (Eigen::Index i = 0; i < kSliceSteps; ++i) steps(i, 0) = even_step(i, kSliceSteps);
   const auto& cube = model.data().space().cube();
+  std::vector<double> along{cube.to_cube(held.transpose())(factor)};
+  for (Eigen::Index i = 0; i < kSliceSteps; ++i) along.push_back(even_step(i, kSliceSteps));
+  std::sort(along.begin(), along.end());
+  along.erase(std::unique(along.begin(), along.end()), along.end());
+  const Eigen::MatrixXd steps =
+      Eigen::Map<const Eigen::VectorXd>(along.data(), static_cast<Eigen::Index>(along.size()));
   return prediction_table(model, points_along(cube, held, {factor}, steps), {factor});
 }
 

@@ -254,7 +254,7 @@ TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOpti
     const double range =
         *std::max_element(mean.begin(), mean.end()) - *std::min_element(mean.begin(), mean.end());
     const double at = optimum.at("point").at(key);
-    EXPECT_NEAR(interpolated(slice, key, "mean", at), predicted, 0.01 * range) << key;
+    EXPECT_NEAR(interpolated(slice, key, "mean", at), predicted, 1e-6 * range) << key;
   }
 }
 
