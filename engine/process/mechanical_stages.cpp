@@ -53,11 +53,11 @@ bool has_conductivity_table(const std::vector<Material>& materials) {
 
 }  // namespace
 
-DemSettings ProcessRun::mechanics_settings() const {
+DemSettings ProcessRun::mechanics_settings(FarWall far) const {
   DemSettings s;
   s.time_step = spec_.mechanics_step;
   s.gravity = {0.0, 0.0, -spec_.gravity};
-  s.domain = bed_domain(spec_.bed, max_diameter());
+  s.domain = bed_domain(spec_.bed, max_diameter(), far);
   s.conduction = spec_.mechanics_conduction && !has_conductivity_table(spec_.materials) &&
                  !isothermal(particles_, spec_.bed);
   s.conductance = spec_.conductance;
@@ -98,7 +98,7 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
       spec_.seed + static_cast<std::uint64_t>(position_.layer),
       20000};
   const InsertionSummary poured = insert_particles(particles_, request);
-  const DemSettings settings = mechanics_settings();
+  const DemSettings settings = mechanics_settings(FarWall::gate);
   mechanics_opening_ = ledger_;
   DemSystem system(std::move(particles_), spec_.materials,
                    bed_walls(bed, layer_top(), FarWall::gate), settings);
@@ -111,16 +111,9 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
 
 void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   const BedSpec& bed = spec_.bed;
-  const double d = max_diameter();
-  std::vector<Wall> walls = bed_walls(bed, layer_top(), FarWall::overflow_edge, 0.5 * d);
-  const double sweep = (bed.length + 3.0 * d) / s.blade_speed;
-  Wall blade{.geometry = BoxWall({-2.0 * d, -bed.width, layer_top()},
-                                 {0.0, 2.0 * bed.width, layer_top() + 1.0}, Containment::obstacle),
-             .velocity = {s.blade_speed, 0.0, 0.0},
-             .removal_time = sweep};
-  blade.material = bed.wall_material;
-  walls.push_back(std::move(blade));
-  const DemSettings settings = mechanics_settings();
+  const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed);
+  std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed);
+  const DemSettings settings = mechanics_settings(FarWall::overflow_edge);
   mechanics_opening_ = ledger_;
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
   begin_sampling(report.type, sweep + s.max_settle);

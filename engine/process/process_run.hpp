@@ -16,6 +16,7 @@
 #include "engine/dem_system.hpp"
 #include "engine/laser/scan_path.hpp"
 #include "engine/particles.hpp"
+#include "engine/process/bed_walls.hpp"
 #include "engine/process/process_spec.hpp"
 #include "engine/thermal/heat_ledger.hpp"
 
@@ -98,7 +99,7 @@ class ProcessRun {
   void laser(const LaserSpec& s, StageReport& report);
   void hold(const HoldSpec& s, StageReport& report);
 
-  DemSettings mechanics_settings() const;
+  DemSettings mechanics_settings(FarWall far) const;
   /// Runs `system` until the RMS speed is below settle_speed (after min_time) or max_time.
   void settle(DemSystem& system, double settle_speed, double min_time, double max_time,
               StageReport& report);

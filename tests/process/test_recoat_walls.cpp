@@ -1,0 +1,67 @@
+// The recoat stage's walls: the blade must never squeeze a particle against the overflow edge.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "engine/process/bed_walls.hpp"
+
+namespace dmls::engine {
+namespace {
+
+constexpr double kDiameter = 30e-6;
+constexpr double kBladeSpeed = 0.1;
+
+/// Distance from `point` to `wall` at time `t`, or `reach` when the wall is farther than that.
+double distance_to(const Wall& wall, const Vec3& point, double t, double reach) {
+  double nearest = reach;
+  visit_geometry(wall, [&](const auto& geometry) {
+    WallTouches touches;
+    geometry.touch(point - wall.translation(t), reach, touches);
+    for (int k = 0; k < touches.count; ++k) nearest = std::min(nearest, touches.items[k].distance);
+  });
+  return nearest;
+}
+
+/// The narrowest gap between the blade and the far wall over the whole sweep: the smallest sum
+/// of a point's distances to both (it equals the walls' distance on the segment joining their
+/// nearest points), on a grid of points around the far wall's top in the bed's middle plane.
+double narrowest_gap(const BedSpec& bed, double layer_top) {
+  const std::vector<Wall> walls = recoat_walls(bed, layer_top, kDiameter, kBladeSpeed);
+  const Wall& far_wall = walls[walls.size() - 2];
+  const Wall& blade = walls.back();
+  const double reach = 2.0 * kDiameter;
+  const double h = kDiameter / 32.0;
+  double narrowest = reach;
+  const double arrival = bed.length / kBladeSpeed;
+  for (double t = arrival - reach / kBladeSpeed; t <= arrival + reach / kBladeSpeed;
+       t += h / kBladeSpeed) {
+    for (double x = bed.length - reach; x <= bed.length + reach; x += h) {
+      for (double z = layer_top - reach; z <= layer_top + 0.5 * reach; z += h) {
+        const Vec3 point{x, 0.5 * bed.width, z};
+        narrowest = std::min(narrowest, distance_to(blade, point, t, reach) +
+                                            distance_to(far_wall, point, t, reach));
+      }
+    }
+  }
+  return narrowest;
+}
+
+TEST(RecoatWalls, TheBladePassesTheOverflowEdgeWithRoomForTheLargestParticle) {
+  const BedSpec bed;
+  for (const double layer_top : {2.0 * kDiameter, bed.layer_thickness}) {
+    EXPECT_GE(narrowest_gap(bed, layer_top), kDiameter * (1.0 - 1e-9)) << layer_top;
+  }
+}
+
+TEST(RecoatWalls, ALayerThinnerThanAParticleHasNoFarWall) {
+  const BedSpec bed;
+  const std::vector<Wall> thin = recoat_walls(bed, 0.5 * kDiameter, kDiameter, kBladeSpeed);
+  const std::vector<Wall> thick = recoat_walls(bed, 2.0 * kDiameter, kDiameter, kBladeSpeed);
+  EXPECT_EQ(thin.size() + 1, thick.size());
+  EXPECT_TRUE(std::holds_alternative<BoxWall>(thin.back().geometry));
+  EXPECT_DOUBLE_EQ(thin.back().removal_time, recoat_sweep_time(bed, kDiameter, kBladeSpeed));
+}
+
+}  // namespace
+}  // namespace dmls::engine
