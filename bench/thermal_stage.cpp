@@ -50,19 +50,19 @@ BeamPose pose_at(double t) {
 
 int run(const Options& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  Particles p = read_particle_csv(std::string(DMLS_BENCH_DATA) + "/settled_14580.csv",
-                                  {7800.0, 294.16, 0});
+  Particles p =
+      read_particle_csv(std::string(DMLS_BENCH_DATA) + "/settled_14580.csv", {7800.0, 294.16, 0});
   const std::vector<Material> materials{bench_steel()};
   BedSpec bed;
-  const std::vector<Wall> walls = bed_walls(bed, 0.6e-3, FarWall::gate);
+  const std::vector<Wall> walls = bed_walls(bed, 0.6e-3, 30e-6, FarWall::gate);
   const ThermalContacts contacts =
       find_thermal_contacts(p, ContactTable(materials), walls, 0.0, ConductanceSettings{});
   ThermalSolver solver(materials, {}, p);
   const double dt = std::min(0.5 * solver.stable_step(p, contacts, walls), 1.9e-5);
   const TopView view(p, 0.0, 1.8e-3, 0.0, 0.9e-3, 15e-6 / kPixelsPerRadius);
   const std::vector<double> depth = depth_below_surface(p, 30e-6);
-  const RosenthalSource field{300.0, 22.6, 22.6 / (7800.0 * 460.0), 0.8, 294.16, 1713.15,
-                              150e-6, 30e-6, 15e-6};
+  const RosenthalSource field{300.0, 22.6, 22.6 / (7800.0 * 460.0), 0.8, 294.16, 1713.15, 150e-6,
+                              30e-6, 15e-6};
   const SurfaceBeam beam{BeamProfile::gaussian, 300.0, 300e-6};
   std::vector<double> power(p.size()), target;
   const auto start = std::chrono::steady_clock::now();
@@ -84,12 +84,13 @@ int run(const Options& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double steps = o.steps;
   fmt::print("threads {}  source {}  particles {}  contacts {}  wall contacts {}  dt {:.3g} s\n",
-             omp_get_max_threads(), o.source, p.size(), contacts.pairs(),
-             contacts.wall_contacts(), dt);
-  fmt::print("{} steps in {:.3f} s: {:.0f} steps/s, {:.3g} particle-steps/s, {:.3g} contact "
-             "updates/s\n",
-             o.steps, seconds, steps / seconds, steps * p.size() / seconds,
-             steps * contacts.pairs() / seconds);
+             omp_get_max_threads(), o.source, p.size(), contacts.pairs(), contacts.wall_contacts(),
+             dt);
+  fmt::print(
+      "{} steps in {:.3f} s: {:.0f} steps/s, {:.3g} particle-steps/s, {:.3g} contact "
+      "updates/s\n",
+      o.steps, seconds, steps / seconds, steps * p.size() / seconds,
+      steps * contacts.pairs() / seconds);
   return 0;
 }
 

@@ -393,7 +393,8 @@ std::string DemSystem::deepest_overlap_site() const {
 }
 
 void DemSystem::rebuild() {
-  std::vector<std::int64_t> slots = remove_departed();
+  std::vector<std::int64_t> slots = remove_where(
+      [&](std::size_t i) { return !settings_.domain.contains(particles_.position[i]); });
   if (settings_.rebuilds_between_sorts > 0 &&
       neighbors_.builds() % static_cast<std::size_t>(settings_.rebuilds_between_sorts) == 0) {
     const std::vector<std::int64_t> sorted = sort_spatially();
@@ -529,12 +530,22 @@ HeatLedger DemSystem::heat_ledger() const {
   return books;
 }
 
-std::vector<std::int64_t> DemSystem::remove_departed() {
+void DemSystem::remove_particles(const std::vector<bool>& leaving) {
+  if (leaving.size() != particles_.size()) {
+    throw std::invalid_argument("DemSystem::remove_particles: " + std::to_string(leaving.size()) +
+                                " flags for " + std::to_string(particles_.size()) + " particles");
+  }
+  const std::vector<std::int64_t> slots = remove_where([&](std::size_t i) { return leaving[i]; });
+  if (particles_.size() < leaving.size()) build_lists(slots);
+}
+
+template <class Leaving>
+std::vector<std::int64_t> DemSystem::remove_where(Leaving leaving) {
   const std::size_t n = particles_.size();
   std::vector<bool> keep(n, true);
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
-    if (settings_.domain.contains(particles_.position[i])) continue;
+    if (!leaving(i)) continue;
     keep[i] = false;
     any = true;
     if (heat_) opening_enthalpy_ -= heat_->enthalpy(particles_, i);

@@ -101,6 +101,11 @@ class DemSystem {
 
   /// Adds particles (a pour); contact histories of the existing ones are kept.
   void add_particles(const std::vector<ParticleState>& added);
+  /// Removes the particles `leaving` flags (one flag per particle) as if they had left the domain
+  /// at the end of the last step: counted in departures(), their enthalpy taken out of the heat
+  /// books, the other particles' contact histories kept. Throws std::invalid_argument when the
+  /// flags do not match the particles.
+  void remove_particles(const std::vector<bool>& leaving);
   /// Advances `steps` time steps.
   void run(std::int64_t steps);
   void step();
@@ -182,7 +187,10 @@ class DemSystem {
   WallKernelResult add_wall_forces(std::size_t begin, std::size_t end);
   bool walls_moved_half_skin() const;
   void add_wall_energy(EnergyBudget& e) const;
-  std::vector<std::int64_t> remove_departed();
+  /// Removes the particles for which leaving(i) holds (see remove_particles); returns the new
+  /// index's old index, empty when none left.
+  template <class Leaving>
+  std::vector<std::int64_t> remove_where(Leaving leaving);
   std::vector<std::int64_t> sort_spatially();
   std::string failure_prefix() const;
   [[noreturn]] void report_not_finite(std::size_t i) const;

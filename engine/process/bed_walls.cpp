@@ -1,9 +1,20 @@
 #include "bed_walls.hpp"
 
+#include <algorithm>
+
 namespace dmls::engine {
 
-std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, FarWall far,
-                            double edge_clearance) {
+namespace {
+
+/// The height of the overflow edge's top (zero or less: no edge).
+double overflow_edge_height(double layer_top, double max_diameter) {
+  return layer_top - max_diameter;
+}
+
+}  // namespace
+
+std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, double max_diameter,
+                            FarWall far) {
   const double l = bed.length;
   const double w = bed.width;
   std::vector<Wall> walls;
@@ -17,15 +28,23 @@ std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, FarWall far,
   add(PlaneWall({0, 0, 0}, {1, 0, 0}));
   add(PlaneWall({0, 0, 0}, {0, 1, 0}));
   add(PlaneWall({0, w, 0}, {0, -1, 0}));
-  if (far == FarWall::gate) {
-    add(PlaneWall({l, 0, 0}, {-1, 0, 0}));
-  } else {
-    const double edge = layer_top - edge_clearance;
-    if (edge > 0.0) {
-      add(RectangleWall({l, 0.5 * w, 0.5 * edge}, {0, 1, 0}, {0, 0, 1}, 0.5 * w, 0.5 * edge));
-    }
+  const double edge = overflow_edge_height(layer_top, max_diameter);
+  if (edge > 0.0) {
+    add(RectangleWall({l, 0.5 * w, 0.5 * edge}, {0, 1, 0}, {0, 0, 1}, 0.5 * w, 0.5 * edge));
   }
+  if (far == FarWall::gate) add(PlaneWall({l + 0.5 * max_diameter, 0, 0}, {-1, 0, 0}));
   return walls;
+}
+
+std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec& bed,
+                                      double layer_top, double max_diameter) {
+  const double top = std::max(overflow_edge_height(layer_top, max_diameter), 0.0);
+  std::vector<bool> on_rim(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Vec3& x = particles.position[i];
+    on_rim[i] = x.z > top && x.x + particles.radius[i] > bed.length;
+  }
+  return on_rim;
 }
 
 double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed) {
@@ -35,7 +54,7 @@ double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_s
 std::vector<Wall> recoat_walls(const BedSpec& bed, double layer_top, double max_diameter,
                                double blade_speed) {
   const double d = max_diameter;
-  std::vector<Wall> walls = bed_walls(bed, layer_top, FarWall::overflow_edge, d);
+  std::vector<Wall> walls = bed_walls(bed, layer_top, d, FarWall::overflow_edge);
   Wall blade{.geometry = BoxWall({-2.0 * d, -bed.width, layer_top},
                                  {0.0, 2.0 * bed.width, layer_top + 1.0}, Containment::obstacle),
              .velocity = {blade_speed, 0.0, 0.0},

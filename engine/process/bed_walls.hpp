@@ -1,17 +1,20 @@
 #pragma once
-// The walls of the powder bed at one layer: build plate, side walls, and the recoater's far wall.
+// The walls of the powder bed at one layer: build plate, side walls, and the far wall.
 //
 // The plate is a rectangle at z = 0 over the bed, held at the plate temperature; the side walls
 // at x = 0, y = 0 and y = width are unbounded planes (the pour can heap above them). The far wall
-// at x = length depends on the stage: during deposition it is a plane too (a gate keeping the
-// heap over the bed); during recoating it is a rectangle reaching only up to the layer height,
-// so that the blade pushes the excess powder over it, off the bed and out of the domain. Its top
-// stands `edge_clearance` below the layer height. The blade's lower front edge passes over the
-// far wall's top edge; where it is right above it the two edges are `edge_clearance` apart, and a
-// particle caught between them on the line joining them is squeezed from opposite sides (its
-// overlap grows as the blade moves on, up to the blow-up guard). A clearance of the largest
-// diameter leaves room for every particle there. A layer no higher than the clearance has no far
-// wall: the plate's end is the edge the powder falls over.
+// at x = length is an overflow edge: a rectangle whose top stands the largest particle diameter
+// below the layer height, so that the recoater blade (its lower edge at the layer height) pushes
+// the excess powder over it, off the bed and out of the domain. That clearance matters: where the
+// blade's lower front edge is right above the overflow edge the two are the clearance apart, and
+// a particle caught between them on the line joining them is squeezed from opposite sides (with
+// half a diameter its overlap grew to the blow-up guard); a diameter leaves room for every
+// particle. A layer no higher than that has no overflow edge: the plate's end is the edge.
+//
+// During deposition a gate (a plane) stands a largest radius beyond the overflow edge and keeps
+// the heap over the bed. Not at the edge itself: a particle the recoat left resting on the edge's
+// rim, its centre just inside the bed, would overlap it; and the gap of a radius between the two
+// is too narrow for a particle to drop into.
 
 #include <vector>
 
@@ -23,8 +26,14 @@ namespace dmls::engine {
 
 enum class FarWall { gate, overflow_edge };
 
-std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, FarWall far,
-                            double edge_clearance = 0.0);
+/// The plate, the side walls, the overflow edge and, with `FarWall::gate`, the gate beyond it.
+std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, double max_diameter, FarWall far);
+
+/// The particles resting on the overflow edge's rim: above its top (the plate's, without an
+/// edge) and reaching past the far wall's plane. They are off the bed, and the next layer's
+/// taller edge would cut through them; the recoat removes them when the powder has settled.
+std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec& bed,
+                                      double layer_top, double max_diameter);
 
 /// How long the recoater blade takes to carry its front from x = 0 past the far wall (by three
 /// diameters, so that the powder it pushed has dropped over the edge).
@@ -32,7 +41,7 @@ double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_s
 
 /// The bed's walls during recoating, the blade last: an obstacle box whose bottom is at the layer
 /// height, moving at `blade_speed` along x and removed after the sweep; the far wall is an
-/// overflow edge the largest diameter below the layer height (see above).
+/// overflow edge (see above).
 std::vector<Wall> recoat_walls(const BedSpec& bed, double layer_top, double max_diameter,
                                double blade_speed);
 

@@ -101,7 +101,7 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
   const DemSettings settings = mechanics_settings(FarWall::gate);
   mechanics_opening_ = ledger_;
   DemSystem system(std::move(particles_), spec_.materials,
-                   bed_walls(bed, layer_top(), FarWall::gate), settings);
+                   bed_walls(bed, layer_top(), max_diameter(), FarWall::gate), settings);
   const double fall = std::sqrt(2.0 * height / std::max(spec_.gravity, 1e-12));
   begin_sampling(report.type, s.max_duration);
   settle(system, s.settle_speed, fall, s.max_duration, report);
@@ -119,6 +119,8 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   begin_sampling(report.type, sweep + s.max_settle);
   advance_mechanics(system, sweep, report);
   settle(system, s.settle_speed, 0.0, s.max_settle, report);
+  system.remove_particles(
+      on_the_overflow_rim(system.particles(), bed, layer_top(), max_diameter()));
   finish_mechanics(system, report);
 }
 

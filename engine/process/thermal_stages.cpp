@@ -34,8 +34,9 @@ struct FrozenBed {
   std::unique_ptr<TopView> view;  ///< the bed seen from above, when a source or radiation needs it
   std::vector<double> exposed;    ///< per particle, m^2 (radiation)
 
-  FrozenBed(const ProcessSpec& spec, const Particles& p, double layer_top, bool need_view)
-      : walls(bed_walls(spec.bed, layer_top, FarWall::overflow_edge)),
+  FrozenBed(const ProcessSpec& spec, const Particles& p, double layer_top, double max_diameter,
+            bool need_view)
+      : walls(bed_walls(spec.bed, layer_top, max_diameter, FarWall::overflow_edge)),
         contacts(
             find_thermal_contacts(p, ContactTable(spec.materials), walls, 0.0, spec.conductance)),
         solver(spec.materials, spec.thermal, p) {
@@ -103,7 +104,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const ScanPath path(scan);
   observer_->scan_path(position_.layer, path);
   const bool surface = s.source != SourceKind::rosenthal;
-  FrozenBed bed(spec_, particles_, layer_top(), surface);
+  FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), surface);
   const double cap = std::min(
       s.beam_travel * 0.5 * s.spot_diameter / scan.speed,
       std::isfinite(spec_.sample_interval) ? spec_.sample_interval : path.duration() / 200.0);
@@ -159,7 +160,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
 }
 
 void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
-  FrozenBed bed(spec_, particles_, layer_top(), false);
+  FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), false);
   const double cap =
       std::isfinite(spec_.sample_interval) ? spec_.sample_interval : s.duration / 200.0;
   const ThermalStep step =

@@ -179,6 +179,19 @@ TEST(CoupledConduction, ColdPlateDrainsHeatAndTheLedgerCloses) {
   EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.lost_to_walls);
 }
 
+TEST(CoupledConduction, RemovedParticlesTakeTheirEnthalpyOutOfTheBooks) {
+  DemSystem dem = slice_bed(true, 300.0);
+  dem.run(200);
+  std::vector<bool> hot(dem.particles().size());
+  for (std::size_t i = 0; i < hot.size(); ++i) hot[i] = dem.particles().temperature[i] > 500.0;
+  ASSERT_GT(std::count(hot.begin(), hot.end(), true), 100);
+  dem.remove_particles(hot);
+  dem.run(200);
+  const HeatLedger books = dem.heat_ledger();
+  EXPECT_GT(books.lost_to_walls, 0.0);
+  EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.lost_to_walls);
+}
+
 TEST(CoupledConduction, TemperaturesAreBitIdenticalForOneAndTwoThreads) {
   const int before = omp_get_max_threads();
   std::vector<std::vector<double>> temperatures;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "engine/dem_system.hpp"
@@ -186,6 +187,48 @@ TEST(DemSystem, ParticlesLeavingTheDomainAreRemovedAndTimeStamped) {
   EXPECT_GE(system.departures()[0].time, 1e-4);
   EXPECT_LE(system.departures()[0].time, 1e-4 + 5e-6 / 1.0 + 1e-6);
   EXPECT_EQ(system.particles().size(), 1u);
+}
+
+/// Two spheres at rest on an incline below their sliding angle, far apart: ids 1 and 2.
+DemSystem spheres_on_incline() {
+  Particles p;
+  p.add({{1e-3, 0, 15e-6}, {}, {}, 15e-6, 7800.0, 0, 300.0});
+  p.add({{0, 0, 15e-6}, {}, {}, 15e-6, 7800.0, 0, 300.0});
+  Material m = soft_steel();
+  m.friction = 0.5;
+  m.rolling_friction = 0.2;
+  DemSettings settings;
+  settings.time_step = 5e-7;
+  settings.skin = 2e-6;
+  settings.gravity = {9.81 * 0.2, 0, -9.81};
+  std::vector<Wall> floor{{PlaneWall({0, 0, 0}, {0, 0, 1}), {}, kForever, 0}};
+  return DemSystem(std::move(p), {m}, std::move(floor), settings);
+}
+
+Vec3 position_of(const DemSystem& system, std::int64_t id) {
+  const Particles& p = system.particles();
+  const auto at = std::find(p.id.begin(), p.id.end(), id);
+  EXPECT_NE(at, p.id.end()) << "no particle " << id;
+  return at == p.id.end() ? Vec3{} : p.position[static_cast<std::size_t>(at - p.id.begin())];
+}
+
+TEST(DemSystem, RemovedParticlesDepartAndTheOthersKeepTheirContacts) {
+  DemSystem kept = spheres_on_incline();
+  kept.run(20000);
+  DemSystem system = spheres_on_incline();
+  system.run(10000);
+  EXPECT_THROW(system.remove_particles({true}), std::invalid_argument);
+  // The first in the arrays, so that the other is renumbered.
+  const std::int64_t leaving = system.particles().id[0];
+  system.remove_particles({true, false});
+  ASSERT_EQ(system.particles().size(), 1u);
+  ASSERT_EQ(system.departures().size(), 1u);
+  EXPECT_EQ(system.departures()[0].id, leaving);
+  EXPECT_EQ(system.departures()[0].time, system.time());
+  system.run(10000);
+  // The other, renumbered, kept its tangential spring: it moves as without the removal.
+  const std::int64_t staying = 3 - leaving;
+  EXPECT_EQ(position_of(system, staying), position_of(kept, staying));
 }
 
 TEST(TimeStepCheck, WarnsAbove20AndRefusesAbove100PercentOfTheRayleighTime) {

@@ -63,5 +63,24 @@ TEST(RecoatWalls, ALayerThinnerThanAParticleHasNoFarWall) {
   EXPECT_DOUBLE_EQ(thin.back().removal_time, recoat_sweep_time(bed, kDiameter, kBladeSpeed));
 }
 
+TEST(RecoatWalls, ParticlesOnTheOverflowRimAreOffTheBed) {
+  const BedSpec bed;
+  const double layer_top = 4.0 * kDiameter;
+  const double edge = layer_top - kDiameter;
+  const double r = 0.5 * kDiameter;
+  Particles p;
+  const auto add = [&](double x, double z) { p.add({{x, 0.5 * bed.width, z}, {}, {}, r, 7800.0}); };
+  add(bed.length - 0.3 * r, edge + 0.95 * r);  // perched on the rim, centre over the bed
+  add(bed.length + 0.5 * r, edge + 0.8 * r);   // over the rim, on its way down
+  add(bed.length - 0.9 * r, edge - 0.2 * r);   // in the bed pressed on the edge, below its top
+  add(bed.length - 1.2 * r, edge + r);         // in the top layer, clear of the far wall
+  add(0.5 * bed.length, layer_top - r);        // in the middle of the bed
+  EXPECT_EQ(on_the_overflow_rim(p, bed, layer_top, kDiameter),
+            (std::vector<bool>{true, true, false, false, false}));
+  EXPECT_EQ(on_the_overflow_rim(p, bed, 0.5 * kDiameter, kDiameter),
+            (std::vector<bool>{true, true, true, false, false}))
+      << "without an edge, the plate's end is the rim";
+}
+
 }  // namespace
 }  // namespace dmls::engine
