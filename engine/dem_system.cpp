@@ -93,11 +93,15 @@ void DemSystem::step() {
 void DemSystem::evaluate_step(ListState lists) {
   time_ += settings_.time_step;
   ++steps_;
-  if (lists == ListState::stale || walls_moved_half_skin()) {
+  if (lists == ListState::stale) {
     rebuild();
-  } else if (lists == ListState::near_stale) {
-    neighbors_.select_near(particles_);
-    reset_pair_forces();
+  } else {
+    // A moving wall (a recoater blade) needs new candidates; the particles' lists do not.
+    if (walls_moved_half_skin()) refresh_wall_candidates();
+    if (lists == ListState::near_stale) {
+      neighbors_.select_near(particles_);
+      reset_pair_forces();
+    }
   }
   compute_forces();
   if (settings_.conduction) ledger_.lost_to_walls -= wall_heat_flow_ * settings_.time_step;
@@ -291,8 +295,8 @@ bool DemSystem::walls_moved_half_skin() const {
   return false;
 }
 
-void DemSystem::find_wall_candidates() {
-  const double skin = neighbors_.skin();
+void DemSystem::find_wall_candidates(double extra_reach) {
+  const double skin = neighbors_.skin() + extra_reach;
   wall_candidates_.assign(walls_.size(), {});
   wall_offsets_at_build_.assign(walls_.size(), Vec3{});
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -313,6 +317,22 @@ void DemSystem::find_wall_candidates() {
       if (near[i]) wall_candidates_[w].push_back(static_cast<std::uint32_t>(i));
     }
   }
+}
+
+void DemSystem::refresh_wall_candidates() {
+  std::vector<std::vector<std::uint32_t>> old_candidates = std::move(wall_candidates_);
+  find_wall_candidates(largest_move_since_build());
+  carry_wall_history(old_candidates, {});
+  if (settings_.conduction) check_thermal_step();
+}
+
+double DemSystem::largest_move_since_build() const {
+  const std::vector<Vec3>& built = neighbors_.built_positions();
+  double largest = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    largest = std::max(largest, norm2(particles_.position[i] - built[i]));
+  }
+  return std::sqrt(largest);
 }
 
 void DemSystem::carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,

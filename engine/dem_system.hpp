@@ -177,7 +177,15 @@ class DemSystem {
   /// Fresh pair slots for the near list just built or selected.
   void reset_pair_forces();
   void require_material(std::int32_t material, const char* owner) const;
-  void find_wall_candidates();
+  /// The particles within reach (radius + skin + extra_reach) of each wall.
+  void find_wall_candidates(double extra_reach = 0.0);
+  /// New wall candidates for walls that moved, between neighbour-list builds. A particle stays
+  /// within half the skin of where it was at the build, so from now on it may move half the skin
+  /// plus the largest move so far, and the wall half the skin: with the reach grown by that
+  /// largest move, a particle outside it cannot reach the wall before the candidates or the
+  /// lists are renewed.
+  void refresh_wall_candidates();
+  double largest_move_since_build() const;
   /// Carries each wall's contact history from its candidates before find_wall_candidates to the
   /// new ones; `slots` maps new to old particle indices (-1: new; empty: unchanged).
   void carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,

@@ -231,6 +231,50 @@ TEST(DemSystem, RemovedParticlesDepartAndTheOthersKeepTheirContacts) {
   EXPECT_EQ(position_of(system, staying), position_of(kept, staying));
 }
 
+/// Spheres of 30 um at rest, without gravity, and one plane wall moving at `velocity`.
+DemSystem spheres_and_moving_plane(const std::vector<Vec3>& centres, const PlaneWall& plane,
+                                   const Vec3& velocity) {
+  Particles p;
+  for (const Vec3& c : centres) p.add({c, {}, {}, 15e-6, 7800.0, 0, 300.0});
+  DemSettings settings;
+  settings.time_step = 1e-7;
+  settings.skin = 10e-6;
+  settings.gravity = {};
+  std::vector<Wall> walls{{plane, velocity, kForever, 0}};
+  return DemSystem(std::move(p), {soft_steel()}, std::move(walls), settings);
+}
+
+TEST(DemSystem, AMovingWallRenewsItsCandidatesNotTheNeighbourLists) {
+  // A plate sliding along its own plane under spheres that hover 1 um above it: it moves half the
+  // skin every 500 steps, which renews its candidates; the spheres do not move.
+  std::vector<Vec3> centres;
+  for (int k = 0; k < 10; ++k) centres.push_back({k * 100e-6, 0, 16e-6});
+  DemSystem system =
+      spheres_and_moving_plane(centres, PlaneWall({0, 0, 0}, {0, 0, 1}), {0.1, 0, 0});
+  const std::size_t builds = system.neighbors().builds();
+  system.run(5000);
+  EXPECT_EQ(system.neighbors().builds(), builds);
+  EXPECT_EQ(system.wall_contacts(), 0u);
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    EXPECT_TRUE(system.particles().position[i] == centres[i]) << i;
+  }
+}
+
+TEST(DemSystem, AMovingWallMeetsEveryParticleInItsPath) {
+  // A blade at 0.5 m/s towards spheres that start out of its reach and do not move until it comes:
+  // every one must be pushed ahead of it, none passed through.
+  std::vector<Vec3> centres;
+  for (int k = 0; k < 6; ++k) centres.push_back({50e-6 + k * 80e-6, 0, 0});
+  DemSystem system =
+      spheres_and_moving_plane(centres, PlaneWall({0, 0, 0}, {1, 0, 0}), {0.5, 0, 0});
+  system.run(10000);
+  const double blade = 0.5 * system.time();
+  ASSERT_GT(blade, centres.back().x);
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    EXPECT_GT(system.particles().position[i].x, blade + 14e-6) << "particle " << i;
+  }
+}
+
 TEST(TimeStepCheck, WarnsAbove20AndRefusesAbove100PercentOfTheRayleighTime) {
   const Material m = soft_steel();
   // Rayleigh time of 30 um 15-5 PH spheres at 5 MPa: 3.24e-6 s.
