@@ -66,7 +66,11 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
   std::vector<std::int64_t> slots(particles_.size(), -1);
   for (std::size_t i = 0; i < before; ++i) slots[i] = static_cast<std::int64_t>(i);
   build_lists(slots);
-  compute_forces();
+  // Not a new force evaluation: it would advance the existing contacts' shear history a second
+  // time within the step. The others' forces stand; the new particles start with their weight.
+  for (std::size_t i = before; i < particles_.size(); ++i) {
+    particles_.force[i] = settings_.gravity * particles_.mass[i];
+  }
 }
 
 void DemSystem::run(std::int64_t steps) {

@@ -99,7 +99,9 @@ class DemSystem {
   DemSystem(Particles particles, std::vector<Material> materials, std::vector<Wall> walls,
             DemSettings settings);
 
-  /// Adds particles (a pour); contact histories of the existing ones are kept.
+  /// Adds particles (a pour); the existing ones keep their contact histories and forces, and
+  /// move as they would have without the addition. Place the new ones clear of the others and of
+  /// the walls: they start with their weight alone, and contacts act from the next step.
   void add_particles(const std::vector<ParticleState>& added);
   /// Removes the particles `leaving` flags (one flag per particle) as if they had left the domain
   /// at the end of the last step: counted in departures(), their enthalpy taken out of the heat

@@ -231,6 +231,25 @@ TEST(DemSystem, RemovedParticlesDepartAndTheOthersKeepTheirContacts) {
   EXPECT_EQ(position_of(system, staying), position_of(kept, staying));
 }
 
+TEST(DemSystem, AddedParticlesLeaveTheOthersTrajectoriesAlone) {
+  DemSettings settings = settling_settings();
+  settings.rebuilds_between_sorts = 0;  // the others keep their indices and list order
+  DemSystem alone = falling_bed(settings);
+  DemSystem joined = falling_bed(settings);
+  alone.run(2000);
+  joined.run(2000);
+  ASSERT_GT(joined.contacts(), 200u);
+  joined.add_particles({{{0.6e-3, 0.3e-3, 0.9e-3}, {}, {}, 15e-6, 7800.0, 0, 300.0}});
+  alone.run(2000);
+  joined.run(2000);
+  const std::size_t n = alone.particles().size();
+  ASSERT_EQ(joined.particles().size(), n + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(joined.particles().position[i], alone.particles().position[i]) << "particle " << i;
+  }
+  EXPECT_LT(joined.particles().position[n].z, 0.9e-3 - 4e-6) << "the new particle falls";
+}
+
 /// Spheres of 30 um at rest, without gravity, and one plane wall moving at `velocity`.
 DemSystem spheres_and_moving_plane(const std::vector<Vec3>& centres, const PlaneWall& plane,
                                    const Vec3& velocity) {
