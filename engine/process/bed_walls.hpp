@@ -14,7 +14,8 @@
 // During deposition a gate (a plane) stands a largest radius beyond the overflow edge and keeps
 // the heap over the bed. Not at the edge itself: a particle the recoat left resting on the edge's
 // rim, its centre just inside the bed, would overlap it; and the gap of a radius between the two
-// is too narrow for a particle to drop into.
+// holds no particle of more than half the largest diameter (smaller ones of a wide size
+// distribution that drop into it leave the domain below and are counted as removed).
 
 #include <vector>
 
