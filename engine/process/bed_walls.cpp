@@ -32,7 +32,10 @@ std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, double max_dia
   if (edge > 0.0) {
     add(RectangleWall({l, 0.5 * w, 0.5 * edge}, {0, 1, 0}, {0, 0, 1}, 0.5 * w, 0.5 * edge));
   }
-  if (far == FarWall::gate) add(PlaneWall({l + 0.5 * max_diameter, 0, 0}, {-1, 0, 0}));
+  if (far == FarWall::gate) {
+    const double beyond = edge > 0.0 ? 0.5 * max_diameter : 0.0;
+    add(PlaneWall({l + beyond, 0, 0}, {-1, 0, 0}));
+  }
   return walls;
 }
 

@@ -12,10 +12,12 @@
 // particle. A layer no higher than that has no overflow edge: the plate's end is the edge.
 //
 // During deposition a gate (a plane) stands a largest radius beyond the overflow edge and keeps
-// the heap over the bed. Not at the edge itself: a particle the recoat left resting on the edge's
-// rim, its centre just inside the bed, would overlap it; and the gap of a radius between the two
-// holds no particle of more than half the largest diameter (smaller ones of a wide size
-// distribution that drop into it leave the domain below and are counted as removed).
+// the heap over the bed. Not at the edge's face: there it would push the particles that touch the
+// face a second time; and a particle resting on the rim above it would overlap it, were the recoat
+// not removing those. The gap of a radius between the two holds no particle of more than half the
+// largest diameter (smaller ones of a wide size distribution that drop into it leave the domain
+// below and are counted as removed). Without an edge the gate stands at the plate's end, leaving
+// no gap: the recoat removed everything reaching past it.
 
 #include <vector>
 

@@ -63,6 +63,20 @@ TEST(RecoatWalls, ALayerThinnerThanAParticleHasNoFarWall) {
   EXPECT_DOUBLE_EQ(thin.back().removal_time, recoat_sweep_time(bed, kDiameter, kBladeSpeed));
 }
 
+/// Where the deposit's gate (the last wall) stands along x.
+double gate_position(const std::vector<Wall>& walls) {
+  return std::get<PlaneWall>(walls.back().geometry).point().x;
+}
+
+TEST(RecoatWalls, TheGateStandsARadiusBeyondTheEdgeOrAtThePlatesEnd) {
+  const BedSpec bed;
+  const std::vector<Wall> edged = bed_walls(bed, 2.0 * kDiameter, kDiameter, FarWall::gate);
+  const std::vector<Wall> edgeless = bed_walls(bed, 0.5 * kDiameter, kDiameter, FarWall::gate);
+  ASSERT_EQ(edged.size(), edgeless.size() + 1);
+  EXPECT_DOUBLE_EQ(gate_position(edged), bed.length + 0.5 * kDiameter);
+  EXPECT_DOUBLE_EQ(gate_position(edgeless), bed.length) << "no slit to fall through";
+}
+
 TEST(RecoatWalls, ParticlesOnTheOverflowRimAreOffTheBed) {
   const BedSpec bed;
   const double layer_top = 4.0 * kDiameter;
