@@ -111,6 +111,12 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
 
 void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   const BedSpec& bed = spec_.bed;
+  if (bed.layer_thickness < max_diameter()) {
+    observer_->note(fmt::format(
+        "layer {} recoat: the layer ({:.3g} um) is thinner than the largest particle ({:.3g} um); "
+        "the blade sweeps off every particle that stands above the layer's top",
+        position_.layer, bed.layer_thickness * 1e6, max_diameter() * 1e6));
+  }
   const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed);
   std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed);
   const DemSettings settings = mechanics_settings(FarWall::overflow_edge);

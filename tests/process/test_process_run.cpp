@@ -142,6 +142,23 @@ TEST(ProcessRun, FreshPowderWarmsOnTheHotBedWhenMechanicsConductHeat) {
   EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.absorbed);
 }
 
+TEST(ProcessRun, ALayerThinnerThanTheParticlesIsSweptOffWithAWarning) {
+  struct Notes : ProcessObserver {
+    std::vector<std::string> notes;
+    void note(std::string_view text) override { notes.emplace_back(text); }
+  } notes;
+  ProcessSpec spec = small_bed(SourceKind::gaussian);
+  spec.bed.layer_thickness = 25e-6;  // below the 30 um powder
+  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02},
+                 RecoatSpec{.blade_speed = 0.1}};
+  ProcessRun run(spec, notes);
+  run.run_all();
+  EXPECT_TRUE(run.particles().empty()) << "no particle fits under the blade";
+  ASSERT_EQ(notes.notes.size(), 1u);
+  EXPECT_NE(notes.notes[0].find("thinner than the largest particle (30 um)"), std::string::npos)
+      << notes.notes[0];
+}
+
 TEST(ProcessRun, RejectsInconsistentSpecs) {
   ProcessSpec spec = small_bed(SourceKind::gaussian);
   std::get<LaserSpec>(spec.stages[2]).scan.hatch = 0.0;
