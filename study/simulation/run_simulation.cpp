@@ -34,10 +34,11 @@ class Observer : public SimulationOutput {
     if (r.type == "laser") after_laser = laser_end(s);
     const TemperatureStatistics bed = temperature_statistics(s.particles);
     progress_(
-        fmt::format("layer {} {:<7} t = {:.4g} s  {} steps of {:.3g} s  {} particles{}  "
-                    "mean T {:.1f} K  ({:.1f} s)  {}",
+        fmt::format("layer {} {:<7} t = {:.4g} s  {} steps of {:.3g} s  {} particles{}  {}"
+                    "({:.1f} s)  {}",
                     r.layer, r.type, s.time, r.steps, r.time_step, r.particles,
-                    r.removed ? fmt::format(" ({} removed)", r.removed) : std::string(), bed.mean,
+                    r.removed ? fmt::format(" ({} removed)", r.removed) : std::string(),
+                    bed.count ? fmt::format("mean T {:.1f} K  ", bed.mean) : std::string(),
                     r.wall_seconds, r.note));
   }
   void note(std::string_view text) override {

@@ -149,14 +149,47 @@ TEST(ProcessRun, ALayerThinnerThanTheParticlesIsSweptOffWithAWarning) {
   } notes;
   ProcessSpec spec = small_bed(SourceKind::gaussian);
   spec.bed.layer_thickness = 25e-6;  // below the 30 um powder
-  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02},
-                 RecoatSpec{.blade_speed = 0.1}};
+  spec.stages.pop_back();            // deposit, recoat, laser
   ProcessRun run(spec, notes);
-  run.run_all();
+  run.run_stage();
+  run.run_stage();
   EXPECT_TRUE(run.particles().empty()) << "no particle fits under the blade";
   ASSERT_EQ(notes.notes.size(), 1u);
   EXPECT_NE(notes.notes[0].find("thinner than the largest particle (30 um)"), std::string::npos)
       << notes.notes[0];
+  // A laser over the empty plate would report a perfectly uniform bed: the run stops instead.
+  try {
+    run.run_stage();
+    ADD_FAILURE() << "the laser ran over no powder";
+  } catch (const SimulationError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("layer 1 laser: no powder lies under the scan area"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("the recoat swept it off"), std::string::npos) << message;
+  }
+}
+
+TEST(ProcessRun, ALaserBesideThePowderStopsTheRun) {
+  Recorder recorder;
+  ProcessSpec spec = small_bed(SourceKind::rosenthal);
+  Particles p;
+  p.add({.position = {0.1e-3, 0.1e-3, 15e-6},
+         .radius = 15e-6,
+         .density = 7800.0,
+         .temperature = 300.0});
+  std::get<LaserSpec>(spec.stages[2]).scan.area = {0.2e-3, 0.4e-3, 0.05e-3, 0.25e-3};
+  spec.stages = {spec.stages[2]};
+  ProcessRun run = ProcessRun::resume(spec, recorder, std::move(p), ProcessPosition{.layer = 1});
+  try {
+    run.run_stage();
+    ADD_FAILURE() << "the laser ran over no powder";
+  } catch (const SimulationError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("x 0.2..0.4 mm, y 0.05..0.25 mm); the bed holds 1 particles"),
+              std::string::npos)
+        << message;
+    EXPECT_EQ(message.find("swept"), std::string::npos) << message;
+  }
 }
 
 TEST(ProcessRun, RejectsInconsistentSpecs) {
