@@ -76,25 +76,18 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
 void DemSystem::run(std::int64_t steps) {
   if (steps <= 0) return;
   // Between two steps of one run the second half kick of the first and the first half kick and
-  // drift of the next are one pass over the particles (the forces are the same): a third less
-  // memory traffic in the integration. The state between runs is that of a whole step.
+  // drift of the next are one pass over the particles (the forces are the same), and that pass
+  // is made on each block of particles as soon as its forces are complete, while they are in
+  // cache. The state between runs is that of a whole step.
   ListState lists = kick_and_drift();
-  for (std::int64_t s = 0; s < steps; ++s) {
-    evaluate_step(lists);
-    const bool last = s + 1 == steps;
-    if (settings_.conduction) {
-      lists = last ? finish_kick<true, false>() : finish_kick<true, true>();
-    } else {
-      lists = last ? finish_kick<false, false>() : finish_kick<false, true>();
-    }
-  }
+  for (std::int64_t s = 0; s < steps; ++s) lists = finish_step(lists, s + 1 < steps);
 }
 
 void DemSystem::step() {
   run(1);
 }
 
-void DemSystem::evaluate_step(ListState lists) {
+DemSystem::ListState DemSystem::finish_step(ListState lists, bool and_next) {
   time_ += settings_.time_step;
   ++steps_;
   if (lists == ListState::stale) {
@@ -107,8 +100,17 @@ void DemSystem::evaluate_step(ListState lists) {
       reset_pair_forces();
     }
   }
-  compute_forces();
+  const IntegrationCheck check =
+      compute_forces(and_next ? AfterForces::finish_and_drift : AfterForces::finish);
   if (settings_.conduction) ledger_.lost_to_walls -= wall_heat_flow_ * settings_.time_step;
+  const std::size_t count = particles_.size();
+  if (check.first_not_finite < count) report_not_finite(check.first_not_finite);
+  if (check.first_too_fast < count) report_too_fast(check.first_too_fast);
+  if (worst_overlap_ > settings_.max_overlap_fraction) {
+    if (and_next) undo_first_half();
+    report_overlap(worst_overlap_);
+  }
+  return static_cast<ListState>(check.lists);
 }
 
 /// The first half kick and the drift of one particle, and how the lists stand after it moved:
@@ -160,64 +162,65 @@ DemSystem::ListState DemSystem::kick_and_drift() {
 }
 
 template <bool conduct, bool and_next>
-DemSystem::ListState DemSystem::finish_kick() {
+void DemSystem::second_half(std::size_t begin, std::size_t end, const FirstHalf& next,
+                            IntegrationCheck& check) {
   const double dt = settings_.time_step;
   const double h = 0.5 * dt;
   const double speed_limit = settings_.max_speed * settings_.max_speed;
   Particles& p = particles_;
-  if (and_next && worst_overlap_ > settings_.max_overlap_fraction) {
-    finish_kick<conduct, false>();  // reports the failure with the step's end state
-  }
-  const FirstHalf kick_and_drift_one = first_half();
   // A particle too fast (or not finite) at the step's end is left as it is, not kicked on, and the
   // first such particle (by index) is named as a step-by-step integration would name it.
-  const std::size_t count = p.size();
-  std::size_t first_not_finite = count;
-  std::size_t first_too_fast = count;
-  int state = 0;
-  const bool parallel = reset_integration_blocks();
-  // clang-format off
-#pragma omp parallel if (parallel) reduction(min : first_not_finite, first_too_fast) \
-    reduction(max : state)
-  // clang-format on
-  integration_blocks_.run([&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      p.velocity[i] += p.force[i] * (h / p.mass[i]);
-      p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
-      // The heat flows were computed with the temperatures of the step's start: forward Euler.
-      if constexpr (conduct) heat_->add_energy(p, i, p.heat_flow[i] * dt, dt);
-      const double speed = norm2(p.velocity[i]);
-      if (!(speed <= speed_limit)) {  // NaN fails every comparison, so it is caught here too
-        if (!std::isfinite(norm2(p.position[i]) + speed)) {
-          first_not_finite = std::min(first_not_finite, i);
-        }
-        first_too_fast = std::min(first_too_fast, i);
-      } else if constexpr (and_next) {
-        state = std::max(state, kick_and_drift_one(i));
+  for (std::size_t i = begin; i < end; ++i) {
+    p.velocity[i] += p.force[i] * (h / p.mass[i]);
+    p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
+    // The heat flows were computed with the temperatures of the step's start: forward Euler.
+    if constexpr (conduct) heat_->add_energy(p, i, p.heat_flow[i] * dt, dt);
+    const double speed = norm2(p.velocity[i]);
+    if (!(speed <= speed_limit)) {  // NaN fails every comparison, so it is caught here too
+      if (!std::isfinite(norm2(p.position[i]) + speed)) {
+        check.first_not_finite = std::min(check.first_not_finite, i);
       }
+      check.first_too_fast = std::min(check.first_too_fast, i);
+    } else if constexpr (and_next) {
+      check.lists = std::max(check.lists, next(i));
     }
-  });
-  if (first_not_finite < count) report_not_finite(first_not_finite);
-  if (first_too_fast < count) report_too_fast(first_too_fast);
-  if (worst_overlap_ > settings_.max_overlap_fraction) report_overlap(worst_overlap_);
-  return static_cast<ListState>(state);
+  }
 }
 
-void DemSystem::compute_forces() {
-  std::visit(
+void DemSystem::undo_first_half() {
+  const double dt = settings_.time_step;
+  const double h = 0.5 * dt;
+  Particles& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] -= p.velocity[i] * dt;
+    p.velocity[i] -= p.force[i] * (h / p.mass[i]);
+    p.angular_velocity[i] -= p.torque[i] * (h / p.inertia[i]);
+  }
+}
+
+DemSystem::IntegrationCheck DemSystem::compute_forces(AfterForces after) {
+  return std::visit(
       [&](const auto& model) {
         using Model = std::decay_t<decltype(model)>;
-        if (settings_.conduction) {
-          run_kernels<Model, true>();
-        } else {
-          run_kernels<Model, false>();
-        }
+        const auto with = [&]<bool conduct>() {
+          switch (after) {
+            case AfterForces::nothing:
+              return run_kernels<Model, conduct, AfterForces::nothing>();
+            case AfterForces::finish:
+              return run_kernels<Model, conduct, AfterForces::finish>();
+            case AfterForces::finish_and_drift:
+              break;
+          }
+          return run_kernels<Model, conduct, AfterForces::finish_and_drift>();
+        };
+        return settings_.conduction ? with.template operator()<true>()
+                                    : with.template operator()<false>();
       },
       model_);
 }
 
-template <class Model, bool conduct>
-void DemSystem::run_kernels() {
+template <class Model, bool conduct, DemSystem::AfterForces after>
+DemSystem::IntegrationCheck DemSystem::run_kernels() {
   Particles& p = particles_;
   wall_flows_.resize(walls_.size());
   std::size_t wall_work = 0;
@@ -228,6 +231,10 @@ void DemSystem::run_kernels() {
   }
   double worst = 0.0;
   bool exhausted = false;
+  const FirstHalf next = first_half();
+  int lists = 0;
+  std::size_t first_not_finite = p.size();
+  std::size_t first_too_fast = p.size();
   const bool parallel = static_cast<std::int64_t>(p.size() + wall_work) >= kMinParallelLoop;
   const int team = parallel ? omp_get_max_threads() : 1;
   pair_blocks_.reset(p.size(), kPairBlock, team);
@@ -235,18 +242,30 @@ void DemSystem::run_kernels() {
   // One team runs the pair, gather and wall kernels, each thread first on the particles of its
   // share as in the integration (see BlockQueue): the threads meet once, after the pair kernel
   // (the gather reads partner slots that any thread wrote), and are woken once per evaluation. A
-  // block's walls follow its gather, so walls and gather share the balancing.
-#pragma omp parallel if (parallel) reduction(max : worst) reduction(|| : exhausted)
+  // block's walls follow its gather, so walls and gather share the balancing, and its
+  // integration follows its walls: the block's forces are then complete, and nothing later in
+  // the pass reads its positions, velocities or temperatures.
+  // clang-format off
+#pragma omp parallel if (parallel) reduction(max : worst, lists) reduction(|| : exhausted) \
+    reduction(min : first_not_finite, first_too_fast)
+  // clang-format on
   {
     worst = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
                                            settings_.conductance.model, settings_.gravity,
                                            pair_blocks_);
+    IntegrationCheck mine{0, p.size(), p.size()};
     gather_blocks_.run([&](std::size_t begin, std::size_t end) {
       gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_, begin, end);
       const WallKernelResult walls = add_wall_forces<Model, conduct>(begin, end);
       worst = std::max(worst, walls.worst_overlap);
       exhausted = exhausted || walls.slots_exhausted;
+      if constexpr (after != AfterForces::nothing) {
+        second_half<conduct, after == AfterForces::finish_and_drift>(begin, end, next, mine);
+      }
     });
+    lists = mine.lists;
+    first_not_finite = mine.first_not_finite;
+    first_too_fast = mine.first_too_fast;
   }
   if (exhausted) {
     throw SimulationError(
@@ -260,6 +279,7 @@ void DemSystem::run_kernels() {
       wall_heat_flow_ += deterministic_sum(wall_flows_[w]);
   }
   for (WallContacts& history : wall_history_) history.finish_step();
+  return {lists, first_not_finite, first_too_fast};
 }
 
 template <class Model, bool conduct>

@@ -131,24 +131,42 @@ class DemSystem {
   HeatLedger heat_ledger() const;
 
  private:
-  void compute_forces();
-  template <class Model, bool conduct>
-  void run_kernels();
+  /// What follows the forces of a block of particles in the same pass, while they are in cache:
+  /// nothing (an evaluation outside a step), the step's second half kick, or that and the next
+  /// step's first half kick and drift.
+  enum class AfterForces { nothing, finish, finish_and_drift };
   /// Ordered from fresh to stale: of several particles' states, the largest applies.
   enum class ListState { current = 0, near_stale = 1, stale = 2 };
+  /// What the pass after the forces found: the lists' state after the drift and the first
+  /// particles (by index) that were not finite or too fast (the particle count if none).
+  struct IntegrationCheck {
+    int lists = 0;
+    std::size_t first_not_finite = 0;
+    std::size_t first_too_fast = 0;
+  };
+  IntegrationCheck compute_forces(AfterForces after = AfterForces::nothing);
+  template <class Model, bool conduct, AfterForces after>
+  IntegrationCheck run_kernels();
   struct FirstHalf;
   FirstHalf first_half();
   /// Hands the particles out for an integration pass; returns whether it runs in parallel.
   bool reset_integration_blocks();
   /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
   ListState kick_and_drift();
-  /// The step's clock, the lists' upkeep as `lists` says and the forces.
-  void evaluate_step(ListState lists);
-  /// Second half kick (and, with `conduct`, the enthalpy step); checks the state is sane (finite,
-  /// below the speed limit, overlaps below the guard). With `and_next` the same pass makes the
-  /// next step's first half kick and drift and returns the lists' state as kick_and_drift.
+  /// One step after its first half kick and drift: the clock, the lists' upkeep as `lists` says,
+  /// the forces and the second half kick (with `and_next` the next step's first half kick and
+  /// drift too); checks the state is sane (finite, below the speed limit, overlaps below the
+  /// guard) and returns the lists' state after the drift.
+  ListState finish_step(ListState lists, bool and_next);
+  /// Second half kick of particles [begin, end) (and, with `conduct`, the enthalpy step); with
+  /// `and_next` the next step's first half kick and drift. A particle not finite or too fast is
+  /// left as it is and noted in `check`.
   template <bool conduct, bool and_next>
-  ListState finish_kick();
+  void second_half(std::size_t begin, std::size_t end, const FirstHalf& next,
+                   IntegrationCheck& check);
+  /// Takes back the drift and first half kick of `second_half` with `and_next` (to rounding), so
+  /// that a failed step is reported in its end state.
+  void undo_first_half();
   /// Calls visit(wall index, candidate index, particle, touch) for every touch of an active wall
   /// with one of its candidates at the current positions (diagnostics and energy, not the force
   /// kernels).
