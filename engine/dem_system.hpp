@@ -234,9 +234,9 @@ class DemSystem {
   PairForces pair_forces_;
   BlockQueue pair_blocks_;
   static constexpr std::size_t kIntegrationBlock = 512;
-  BlockQueue integration_blocks_;
+  BlockQueue integration_blocks_;  ///< the first half kick and drift of a run's first step
   static constexpr std::size_t kGatherBlock = 512;
-  BlockQueue gather_blocks_;  ///< the gather and the walls
+  BlockQueue gather_blocks_;  ///< the gather, the walls and the integration of the other steps
   std::vector<Wall> walls_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;
   std::vector<Vec3> wall_offsets_at_build_;
