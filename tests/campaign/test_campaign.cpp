@@ -117,6 +117,21 @@ max = "500 um"
   EXPECT_NE(result.err.find("failed"), std::string::npos);
 }
 
+TEST_F(Campaign, ABedWithoutPowderStopsTheCampaignBeforeItsPoints) {
+  // A 50 um layer of 60 um powder: the recoat sweeps every particle off. Every point would fail
+  // on the empty bed with the same message (an empty bed used to look perfectly uniform).
+  std::string text = tiny_campaign(4);
+  const std::string layer = "layer_thickness = \"0.12 mm\"";
+  text.replace(text.find(layer), layer.size(), "layer_thickness = \"50 um\"");
+  const dmls::testing::Outcome result = run(write(text).string());
+  EXPECT_NE(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("the bed holds no particles after layer 1's recoat (layer 1 recoat: "
+                            "the layer (50 um) is thinner than the largest particle (60 um)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(result.err.find("point 1 failed"), std::string::npos) << result.err;
+}
+
 TEST_F(Campaign, ResumesAfterAKilledRunWithoutRedoingFinishedPoints) {
   const fs::path file = write(tiny_campaign(10, "", "20 ms"));
   const pid_t child = fork();
