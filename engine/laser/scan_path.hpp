@@ -16,6 +16,11 @@ enum class StartCorner { xmin_ymin, xmax_ymin, xmin_ymax, xmax_ymax };
 
 struct ScanRectangle {
   double x_min, x_max, y_min, y_max;  ///< m, world x and y
+
+  /// Whether the point (x, y), seen from above, lies in the rectangle (its edges included).
+  bool covers(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
 };
 
 struct ScanSettings {

@@ -102,9 +102,7 @@ RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s) {
 /// that a campaign records the point as failed rather than as the best one.
 void require_powder_under(const Particles& p, const ScanRectangle& area, int layer,
                           std::string_view hint) {
-  const auto under = [&](const Vec3& x) {
-    return x.x >= area.x_min && x.x <= area.x_max && x.y >= area.y_min && x.y <= area.y_max;
-  };
+  const auto under = [&](const Vec3& x) { return area.covers(x.x, x.y); };
   if (std::any_of(p.position.begin(), p.position.end(), under)) return;
   throw SimulationError(fmt::format(
       "layer {} laser: no powder lies under the scan area (x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} "

@@ -37,7 +37,7 @@ TemperatureStatistics statistics(const engine::Particles& p, Include&& include) 
 }  // namespace
 
 bool in_region(const engine::Vec3& x, const engine::ScanRectangle& r) {
-  return x.x >= r.x_min && x.x <= r.x_max && x.y >= r.y_min && x.y <= r.y_max;
+  return r.covers(x.x, x.y);
 }
 
 TemperatureStatistics temperature_statistics(const engine::Particles& p) {
