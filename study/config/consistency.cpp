@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -99,6 +100,42 @@ class Rules {
            fmt::format("{} layers of {:.6g} m do not fit below the side walls ({:.6g} m high)",
                        layers, config_.real("bed.layer_thickness"), config_.real("bed.height")));
     }
+  }
+
+  /// A layer thinner than the smallest particle the powder can hold is swept off whole by the
+  /// recoat (a layer thinner than only the largest is legitimate and warned about when it runs).
+  void layer_holds_powder() {
+    if (config_.has_value("powder.file") || !recoats()) return;
+    const std::string distribution = config_.text("powder.distribution");
+    std::string smallest_key = "powder.diameter";
+    double smallest = config_.real("powder.diameter");
+    if (distribution == "table") {
+      if (!config_.has_value("powder.table_diameters")) return;
+      const auto& diameters = config_.real_list("powder.table_diameters");
+      if (diameters.empty()) return;
+      smallest_key = "powder.table_diameters";
+      smallest = *std::min_element(diameters.begin(), diameters.end());
+    } else if (distribution != "mono") {
+      if (!config_.has_value("powder.diameter_min")) return;
+      smallest_key = "powder.diameter_min";
+      smallest = config_.real("powder.diameter_min");
+    }
+    const double layer = config_.real("bed.layer_thickness");
+    if (layer >= smallest) return;
+    fail("bed.layer_thickness", smallest_key,
+         fmt::format("the layer ({:.6g} m) is thinner than the smallest particle ({} = {:.6g} m): "
+                     "the recoat would sweep every particle off",
+                     layer, smallest_key, smallest));
+  }
+
+  /// Whether the cycle has a recoat (the default cycle has).
+  bool recoats() const {
+    if (config_.entries("stage") == 0) return true;
+    for (std::size_t i = 1; i <= config_.entries("stage"); ++i) {
+      const std::string type = entry_key("stage", i, "type");
+      if (config_.has_value(type) && config_.text(type) == "recoat") return true;
+    }
+    return false;
   }
 
   void same_length(const std::string& first, const std::string& second) {
@@ -331,6 +368,7 @@ class Rules {
     require_below("material.liquidus", "material.boiling_point");
     powder();
     bed_and_laser();
+    layer_holds_powder();
     same_length("material.conductivity_table_temperatures", "material.conductivity_table_values");
     same_length("material.heat_capacity_table_temperatures", "material.heat_capacity_table_values");
     stages();

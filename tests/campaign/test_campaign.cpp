@@ -118,15 +118,20 @@ max = "500 um"
 }
 
 TEST_F(Campaign, ABedWithoutPowderStopsTheCampaignBeforeItsPoints) {
-  // A 50 um layer of 60 um powder: the recoat sweeps every particle off. Every point would fail
-  // on the empty bed with the same message (an empty bed used to look perfectly uniform).
+  // A 50 um layer of powder of 60 +- 1 um: the recoat sweeps every particle off (the input is
+  // not refused: without a lower truncation the normal distribution may hold smaller particles).
+  // Every point would fail on the empty bed with the same message.
   std::string text = tiny_campaign(4);
-  const std::string layer = "layer_thickness = \"0.12 mm\"";
-  text.replace(text.find(layer), layer.size(), "layer_thickness = \"50 um\"");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("layer_thickness = \"0.12 mm\"", "layer_thickness = \"50 um\"");
+  replace("diameter = \"60 um\"",
+          "distribution = \"normal\"\ndiameter = \"60 um\"\ndiameter_sd = \"1 um\"");
   const dmls::testing::Outcome result = run(write(text).string());
   EXPECT_NE(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("the bed holds no particles after layer 1's recoat (layer 1 recoat: "
-                            "the layer (50 um) is thinner than the largest particle (60 um)"),
+                            "the layer (50 um) is thinner than the largest particle"),
             std::string::npos)
       << result.err;
   EXPECT_EQ(result.err.find("point 1 failed"), std::string::npos) << result.err;

@@ -269,6 +269,35 @@ table_mass_fractions = [0.5, 0.4]
                         4, 24, "sum to 0.9");
 }
 
+TEST(Loader, ALayerThinnerThanTheSmallestParticleIsRefused) {
+  // Mono powder: every particle stands above the layer, so the recoat would leave nothing.
+  expect_single_problem("[bed]\nlayer_thickness = \"25 um\"\n", 2, 19,
+                        "the layer (2.5e-05 m) is thinner than the smallest particle "
+                        "(powder.diameter = 3e-05 m)");
+  expect_single_problem(R"([powder]
+distribution = "table"
+table_diameters = ["40 um", "60 um"]
+table_mass_fractions = [0.5, 0.5]
+[bed]
+layer_thickness = "30 um"
+)",
+                        6, 19, "smallest particle (powder.table_diameters = 4e-05 m)");
+  // Legitimate: thinner than the largest particle only; no recoat; no lower truncation.
+  EXPECT_NO_THROW(parse(R"([powder]
+distribution = "table"
+table_diameters = ["20 um", "60 um"]
+table_mass_fractions = [0.5, 0.5]
+[bed]
+layer_thickness = "30 um"
+)"));
+  EXPECT_NO_THROW(
+      parse("[bed]\nlayer_thickness = \"25 um\"\n[[stage]]\ntype = \"deposit\"\n"
+            "[[stage]]\ntype = \"laser\"\n"));
+  EXPECT_NO_THROW(
+      parse("[powder]\ndistribution = \"normal\"\ndiameter_sd = \"5 um\"\n"
+            "[bed]\nlayer_thickness = \"25 um\"\n"));
+}
+
 TEST(Loader, PathsAreRelativeToTheInputFile) {
   const Config config = parse_input("[powder]\nfile = \"beds/bed.csv\"\n", "cases/a/case.toml");
   EXPECT_EQ(config.text("powder.file"), "cases/a/beds/bed.csv");
