@@ -111,11 +111,15 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
 
 void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   const BedSpec& bed = spec_.bed;
-  if (bed.layer_thickness < max_diameter()) {
+  const bool thin = bed.layer_thickness < max_diameter();
+  const std::string thinner =
+      fmt::format("the layer ({:.3g} um) is thinner than the largest particle ({:.3g} um)",
+                  bed.layer_thickness * 1e6, max_diameter() * 1e6);
+  if (thin) {
     observer_->note(fmt::format(
-        "layer {} recoat: the layer ({:.3g} um) is thinner than the largest particle ({:.3g} um); "
-        "the blade sweeps off every particle that stands above the layer's top",
-        position_.layer, bed.layer_thickness * 1e6, max_diameter() * 1e6));
+        "layer {} recoat: {}; the blade sweeps off every particle that stands above the layer's "
+        "top",
+        position_.layer, thinner));
   }
   const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed);
   std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed);
@@ -128,6 +132,12 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   system.remove_particles(
       on_the_overflow_rim(system.particles(), bed, layer_top(), max_diameter()));
   finish_mechanics(system, report);
+  // Nothing after an empty bed means anything (an empty bed would even look perfectly uniform).
+  if (particles_.empty()) {
+    throw SimulationError(
+        fmt::format("layer {} recoat: the blade swept every particle off the bed{}",
+                    position_.layer, thin ? " (" + thinner + ")" : ""));
+  }
 }
 
 void ProcessRun::advance_mechanics(DemSystem& system, double duration, StageReport& report) {

@@ -11,8 +11,6 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <string>
-#include <string_view>
 
 #include "engine/contact/contact_coefficients.hpp"
 #include "engine/laser/rosenthal.hpp"
@@ -100,27 +98,19 @@ RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s) {
 
 /// A laser over no powder would report a perfectly uniform (empty) bed: stop the run instead, so
 /// that a campaign records the point as failed rather than as the best one.
-void require_powder_under(const Particles& p, const ScanRectangle& area, int layer,
-                          std::string_view hint) {
+void require_powder_under(const Particles& p, const ScanRectangle& area, int layer) {
   const auto under = [&](const Vec3& x) { return area.covers(x.x, x.y); };
   if (std::any_of(p.position.begin(), p.position.end(), under)) return;
   throw SimulationError(fmt::format(
       "layer {} laser: no powder lies under the scan area (x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} "
-      "mm); the bed holds {} particles{}",
-      layer, area.x_min * 1e3, area.x_max * 1e3, area.y_min * 1e3, area.y_max * 1e3, p.size(),
-      hint));
+      "mm); the bed holds {} particles",
+      layer, area.x_min * 1e3, area.x_max * 1e3, area.y_min * 1e3, area.y_max * 1e3, p.size()));
 }
 
 }  // namespace
 
 void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
-  require_powder_under(
-      particles_, s.scan.area, position_.layer,
-      spec_.bed.layer_thickness < max_diameter()
-          ? fmt::format(" (the layer, {:.3g} um, is thinner than the largest particle, {:.3g} um, "
-                        "so the recoat swept it off)",
-                        spec_.bed.layer_thickness * 1e6, max_diameter() * 1e6)
-          : std::string());
+  require_powder_under(particles_, s.scan.area, position_.layer);
   ScanSettings scan = s.scan;
   scan.hatch_angle += (position_.layer - 1) * s.layer_rotation;
   const ScanPath path(scan);

@@ -135,12 +135,6 @@ BedStart make_bed(const config::Config& config, const std::filesystem::path& dir
     run.run_stage();
   }
   observer.finish();
-  if (run.particles().empty()) {
-    // Every point would fail on it, each with the same message: stop at the bed instead.
-    throw engine::SimulationError(fmt::format(
-        "the bed holds no particles after layer 1's recoat{}",
-        observer.notes().empty() ? std::string() : " (" + observer.notes().back() + ")"));
-  }
   return {run.particles(), run.position()};
 }
 

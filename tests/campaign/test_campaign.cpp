@@ -130,8 +130,8 @@ TEST_F(Campaign, ABedWithoutPowderStopsTheCampaignBeforeItsPoints) {
           "distribution = \"normal\"\ndiameter = \"60 um\"\ndiameter_sd = \"1 um\"");
   const dmls::testing::Outcome result = run(write(text).string());
   EXPECT_NE(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.err.find("the bed holds no particles after layer 1's recoat (layer 1 recoat: "
-                            "the layer (50 um) is thinner than the largest particle"),
+  EXPECT_NE(result.err.find("layer 1 recoat: the blade swept every particle off the bed (the "
+                            "layer (50 um) is thinner than the largest particle"),
             std::string::npos)
       << result.err;
   EXPECT_EQ(result.err.find("point 1 failed"), std::string::npos) << result.err;

@@ -142,31 +142,29 @@ TEST(ProcessRun, FreshPowderWarmsOnTheHotBedWhenMechanicsConductHeat) {
   EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.absorbed);
 }
 
-TEST(ProcessRun, ALayerThinnerThanTheParticlesIsSweptOffWithAWarning) {
+TEST(ProcessRun, ALayerThinnerThanTheParticlesIsSweptOffAndTheRunStops) {
   struct Notes : ProcessObserver {
     std::vector<std::string> notes;
     void note(std::string_view text) override { notes.emplace_back(text); }
   } notes;
   ProcessSpec spec = small_bed(SourceKind::gaussian);
   spec.bed.layer_thickness = 25e-6;  // below the 30 um powder
-  spec.stages.pop_back();            // deposit, recoat, laser
   ProcessRun run(spec, notes);
   run.run_stage();
-  run.run_stage();
-  EXPECT_TRUE(run.particles().empty()) << "no particle fits under the blade";
+  // The laser over the empty plate would report a perfectly uniform bed: the recoat stops the run.
+  try {
+    run.run_stage();
+    ADD_FAILURE() << "a particle was left under the blade";
+  } catch (const SimulationError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("layer 1 recoat: the blade swept every particle off the bed (the "
+                           "layer (25 um) is thinner than the largest particle (30 um))"),
+              std::string::npos)
+        << message;
+  }
   ASSERT_EQ(notes.notes.size(), 1u);
   EXPECT_NE(notes.notes[0].find("thinner than the largest particle (30 um)"), std::string::npos)
       << notes.notes[0];
-  // A laser over the empty plate would report a perfectly uniform bed: the run stops instead.
-  try {
-    run.run_stage();
-    ADD_FAILURE() << "the laser ran over no powder";
-  } catch (const SimulationError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("layer 1 laser: no powder lies under the scan area"), std::string::npos)
-        << message;
-    EXPECT_NE(message.find("the recoat swept it off"), std::string::npos) << message;
-  }
 }
 
 TEST(ProcessRun, ALaserBesideThePowderStopsTheRun) {
@@ -188,7 +186,6 @@ TEST(ProcessRun, ALaserBesideThePowderStopsTheRun) {
     EXPECT_NE(message.find("x 0.2..0.4 mm, y 0.05..0.25 mm); the bed holds 1 particles"),
               std::string::npos)
         << message;
-    EXPECT_EQ(message.find("swept"), std::string::npos) << message;
   }
 }
 
