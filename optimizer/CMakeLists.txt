@@ -4,10 +4,11 @@
 add_subdirectory(design)
 
 add_library(dmls_optimizer STATIC
+  anova.cpp
+  ball_exclusion.cpp
   cross_validation.cpp
   ego.cpp
   expected_improvement.cpp
-  failure_exclusion.cpp
   factor_space.cpp
   generalised_least_squares.cpp
   kernel.cpp
@@ -16,6 +17,7 @@ add_library(dmls_optimizer STATIC
   main_effects.cpp
   model_selection.cpp
   nlopt_support.cpp
+  noise_summary.cpp
   optimisation_terms.cpp
   optimise.cpp
   polynomial_basis.cpp

@@ -1,10 +1,12 @@
 #include "optimizer/ego.hpp"
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
+#include "optimizer/ball_exclusion.hpp"
 #include "optimizer/expected_improvement.hpp"
-#include "optimizer/failure_exclusion.hpp"
 #include "optimizer/kriging_fit.hpp"
 
 namespace dmls::optimizer {
@@ -32,29 +34,72 @@ bool satisfies(const Eigen::VectorXd& point, const std::vector<Constraint>& know
   return true;
 }
 
-/// The best (signed) observed value among points the constraint models predict feasible and
-/// the known constraints allow.
-std::optional<double> best_feasible(const TrainingData& data, const BatchRequest& request) {
-  std::optional<double> best;
+/// The training points the constraint models predict feasible and the known constraints allow.
+std::vector<Eigen::Index> feasible_rows(const TrainingData& data, const BatchRequest& request) {
+  std::vector<Eigen::Index> rows;
   for (Eigen::Index i = 0; i < data.size(); ++i) {
     const Eigen::VectorXd point = data.x().row(i).transpose();
     if (!satisfies(point, request.known_constraints)) continue;
     if (feasibility(point, request.constraints) < 0.5) continue;
-    const double value = sign(request.sense) * data.y()(i);
+    rows.push_back(i);
+  }
+  return rows;
+}
+
+/// The best (signed) observed value among the rows: what a noise-free model improves on.
+std::optional<double> best_observed(const TrainingData& data, const std::vector<Eigen::Index>& rows,
+                                    Sense sense) {
+  std::optional<double> best;
+  for (const Eigen::Index i : rows) {
+    const double value = sign(sense) * data.y()(i);
     if (!best || value < *best) best = value;
   }
   return best;
 }
 
+/// Huang et al.'s (2006) effective best: the (signed) model mean at the row minimising signed
+/// mean + sd. A noisy observation that is best by luck is no target; the mean there, penalised by
+/// one sd of its uncertainty (their c = 1), is the value one can rely on having reached.
+std::optional<double> effective_best(const Surrogate& model, const std::vector<Eigen::Index>& rows,
+                                     Sense sense) {
+  if (rows.empty()) return std::nullopt;
+  const Prediction p = model.predict(model.data().x());
+  std::optional<double> best;
+  double best_score = 0.0;
+  for (const Eigen::Index i : rows) {
+    const double mean = sign(sense) * p.mean(i);
+    const double score = mean + p.sd(i);
+    if (!best || score < best_score) {
+      best = mean;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+/// EI (times feasibility) of a noise-free model, or augmented EI when the model predicts noise;
+/// with noise, nothing is proposed within the request's min_separation of the model's points
+/// (training points and the batch's earlier ones, which the believer model holds).
 PointFunction acquisition(const Surrogate& model, const BatchRequest& request,
-                          const FailureExclusion& exclusion) {
-  const std::optional<double> best = best_feasible(model.data(), request);
-  return [&model, &request, &exclusion, best](const Eigen::VectorXd& point) {
-    if (exclusion.excludes(point)) return 0.0;
+                          const BallExclusion& failures) {
+  const TrainingData& data = model.data();
+  const double noise_variance = model.predict(data.x().topRows(1)).noise_variance;
+  const bool noisy = noise_variance > 0.0;
+  const double noise_sd = noisy ? std::sqrt(noise_variance) : 0.0;
+  const std::vector<Eigen::Index> rows = feasible_rows(data, request);
+  const std::optional<double> best =
+      noisy ? effective_best(model, rows, request.sense) : best_observed(data, rows, request.sense);
+  const BallExclusion separation(data.space(),
+                                 noisy ? data.x() : Eigen::MatrixXd(0, data.space().dimension()),
+                                 request.min_separation);
+  return [&model, &request, &failures, separation, best, noise_sd](const Eigen::VectorXd& point) {
+    if (failures.excludes(point) || separation.excludes(point)) return 0.0;
     const double probability = feasibility(point, request.constraints);
     if (!best) return probability;
     const Prediction p = model.predict(point.transpose());
-    return expected_improvement(sign(request.sense) * p.mean(0), p.sd(0), *best) * probability;
+    return augmented_expected_improvement(sign(request.sense) * p.mean(0), p.sd(0), *best,
+                                          noise_sd) *
+           probability;
   };
 }
 
@@ -70,13 +115,13 @@ double pretended_value(const Surrogate& model, const TrainingData& observed,
 Batch propose_batch(const TrainingData& data, const SurrogateFactory& fit,
                     const BatchRequest& request) {
   if (request.size < 1) throw std::invalid_argument("a batch needs at least one point");
-  const FailureExclusion exclusion(data.space(), request.failed, request.failure_radius);
+  const BallExclusion failures(data.space(), request.failed, request.failure_radius);
   std::unique_ptr<Surrogate> model = fit(data);
   Batch batch{Eigen::MatrixXd(request.size, data.space().dimension()),
               Eigen::VectorXd(request.size)};
   for (int q = 0; q < request.size; ++q) {
     const OptimisationResult chosen =
-        optimise(request.space, acquisition(*model, request, exclusion), Sense::maximise,
+        optimise(request.space, acquisition(*model, request, failures), Sense::maximise,
                  request.known_constraints, request.search);
     batch.points.row(q) = chosen.point.transpose();
     batch.acquisition(q) = chosen.objective;

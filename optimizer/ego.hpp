@@ -2,9 +2,11 @@
 // Efficient global optimisation (EGO): where to simulate next.
 //
 // Each new point maximises the expected improvement of a kriging model (times the probability
-// that constraint models are satisfied). Batches for parallel runs come from pretending the
-// chosen points are already known — at the model's own prediction (kriging believer) or at the
-// best value so far (constant liar) — and choosing again.
+// that constraint models are satisfied); for a model that predicts noise, the augmented expected
+// improvement of Huang et al. (2006), which improves on the model's mean rather than on a lucky
+// observation and does not re-sample where the mean is already known. Batches for parallel runs
+// come from pretending the chosen points are already known — at the model's own prediction (kriging
+// believer) or at the best value so far (constant liar) — and choosing again.
 
 #include <Eigen/Core>
 #include <memory>
@@ -41,25 +43,32 @@ struct BatchRequest {
   /// is maximised subject to them, rather than weighted by a probability.
   std::vector<Constraint> known_constraints{};
   OptimiserSettings search{};  ///< for maximising the acquisition
-  /// Points whose evaluation failed (one per row, every factor, factor units; FailureExclusion):
+  /// Points whose evaluation failed (one per row, every factor, factor units; BallExclusion):
   /// nothing is proposed within `failure_radius` of one.
   Eigen::MatrixXd failed{};
   /// The radius of each excluded ball on the unit cube of all factors: a tenth of a factor's
   /// range, so the next proposal is no near twin of a failed point, yet one failure cannot hide
   /// much of the space (a failing region is carved out failure by failure).
   double failure_radius = 0.1;
+  /// For a model that predicts noise: no point is proposed closer than this to a training point
+  /// or to another point of the batch, as a Euclidean distance on the unit cube of all factors
+  /// (5 % of a factor's range along one axis). Near a simulated point a noisy run adds little
+  /// beyond a replicate, and a batch that clusters wastes parallel runs. Not applied without
+  /// noise: there EGO converges by sampling ever closer to the optimum.
+  double min_separation = 0.05;
 };
 
 struct Batch {
   Eigen::MatrixXd points{};       ///< one per row, every factor, factor units
-  Eigen::VectorXd acquisition{};  ///< EI (times feasibility) of each when it was chosen
+  Eigen::VectorXd acquisition{};  ///< EI or AEI (times feasibility) of each when it was chosen
 };
 
 /// Fits `fit` to the data and proposes the next batch. When no observed point is predicted
 /// feasible, the acquisition is the probability of feasibility alone (find the feasible region
 /// first). The acquisition is zero near the request's failed points, so when they cover every
-/// promising region the batch's acquisition says the improvement ran out. Throws
-/// std::invalid_argument for a batch size below 1 or failed points of the wrong width.
+/// promising region the batch's acquisition says the improvement ran out; likewise near the
+/// model's points when it predicts noise (min_separation). Throws std::invalid_argument for a
+/// batch size below 1, failed points of the wrong width or a negative separation.
 Batch propose_batch(const TrainingData& data, const SurrogateFactory& fit,
                     const BatchRequest& request);
 

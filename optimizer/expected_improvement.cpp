@@ -24,6 +24,13 @@ double expected_improvement(double mean, double sd, double best) {
   return gain * normal_cdf(z) + sd * normal_pdf(z);
 }
 
+double augmented_expected_improvement(double mean, double sd, double effective_best,
+                                      double noise_sd) {
+  const double improvement = expected_improvement(mean, sd, effective_best);
+  if (!(noise_sd > 0.0)) return improvement;
+  return improvement * (1.0 - noise_sd / std::hypot(sd, noise_sd));
+}
+
 double probability_of_feasibility(double mean, double sd, Relation relation, double limit) {
   const double margin = relation == Relation::at_most ? limit - mean : mean - limit;
   if (!(sd > 0.0)) return margin >= 0.0 ? 1.0 : 0.0;

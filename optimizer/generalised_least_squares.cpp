@@ -32,6 +32,12 @@ double GeneralisedLeastSquares::profile_log_likelihood() const {
                  cholesky_.log_determinant());
 }
 
+double GeneralisedLeastSquares::log_likelihood(double variance) const {
+  const auto n = static_cast<double>(cholesky_.size());
+  return -0.5 * (n * (std::log(2.0 * std::numbers::pi * variance) + profile_variance_ / variance) +
+                 cholesky_.log_determinant());
+}
+
 Eigen::VectorXd GeneralisedLeastSquares::variance_factor(const Eigen::MatrixXd& cross,
                                                          const Eigen::MatrixXd& trend) const {
   const Eigen::MatrixXd w = cholesky_.solve_lower(cross);

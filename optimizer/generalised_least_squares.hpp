@@ -26,6 +26,10 @@ class GeneralisedLeastSquares {
   double jitter() const { return cholesky_.jitter(); }
   /// The concentrated log-likelihood -(n log(2 pi sigma^2) + n + log det R) / 2.
   double profile_log_likelihood() const;
+  /// The log-likelihood -(n log(2 pi s) + n sigma^2 / s + log det R) / 2 when the covariance is
+  /// s R for a given s rather than the profile maximiser sigma^2: needed when R itself depends on
+  /// s (known noise added to the correlation), so s cannot be profiled out.
+  double log_likelihood(double variance) const;
   /// Kriging variance over the process variance at new points with cross-correlations `cross`
   /// (n × m) and trend values `trend` (m × p): 1 - r^T R^-1 r + u^T (F^T R^-1 F)^-1 u with
   /// u = f - F^T R^-1 r. The last term is the uncertainty of the estimated trend.

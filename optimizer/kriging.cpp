@@ -32,10 +32,30 @@ const TrainingData& enough_for(const TrainingData& data, PolynomialDegree trend)
   return data;
 }
 
+/// The data's noise over the process variance (both in response units), or empty.
+Eigen::VectorXd relative_noise(const TrainingData& data, double process_variance) {
+  if (!data.has_noise()) return {};
+  return data.noise_variance() / process_variance;
+}
+
+/// What a record's "noise" says about how the model treats noise.
+std::string noise_name(bool known_noise, double nugget) {
+  if (known_noise) return "replicates";
+  return nugget > 0.0 ? "nugget" : "none";
+}
+
 }  // namespace
 
 std::string to_string(const KrigingForm& form) {
-  return "kriging (" + to_string(form.kernel) + ", " + to_string(form.trend) + " trend)";
+  return kriging_label(form, false, false);
+}
+
+std::string kriging_label(const KrigingForm& form, bool nugget, bool known_noise) {
+  std::string label =
+      "kriging (" + to_string(form.kernel) + ", " + to_string(form.trend) + " trend";
+  if (nugget) label += ", nugget";
+  if (known_noise) label += ", replicate noise";
+  return label + ")";
 }
 
 void require_points_for_kriging(const TrainingData& data, PolynomialDegree trend) {
@@ -45,9 +65,11 @@ void require_points_for_kriging(const TrainingData& data, PolynomialDegree trend
 
 GeneralisedLeastSquares condition_kriging(KernelKind kernel, const Eigen::MatrixXd& cube_points,
                                           const Eigen::MatrixXd& trend, const Eigen::VectorXd& z,
-                                          const Eigen::VectorXd& length_scales, double nugget) {
+                                          const Eigen::VectorXd& length_scales, double nugget,
+                                          const Eigen::VectorXd& relative_noise) {
   Eigen::MatrixXd r = correlation(kernel, cube_points, cube_points, length_scales);
   r.diagonal().array() += nugget;
+  if (relative_noise.size() > 0) r.diagonal() += relative_noise;
   return GeneralisedLeastSquares(std::move(r), trend, z);
 }
 
@@ -59,11 +81,17 @@ Kriging::Kriging(TrainingData data, KrigingForm form, KrigingHyperparameters hyp
       scale_(Standardisation::of(enough_for(data_, form.trend).y())),
       gls_(condition_kriging(form.kernel, data_.cube_x(), basis_.evaluate(data_.cube_x()),
                              scale_.apply(data_.y()), hyperparameters_.length_scales,
-                             hyperparameters_.nugget)),
+                             hyperparameters_.nugget,
+                             relative_noise(data_, hyperparameters_.process_variance))),
       loo_(closed_form_loo()) {}
 
 std::string Kriging::name() const {
-  return to_string(form_);
+  return kriging_label(form_, hyperparameters_.nugget > 0.0, data_.has_noise());
+}
+
+double Kriging::log_likelihood() const {
+  if (!data_.has_noise()) return gls_.profile_log_likelihood();
+  return gls_.log_likelihood(hyperparameters_.process_variance / (scale_.sd * scale_.sd));
 }
 
 Eigen::VectorXd Kriging::mean(const Eigen::MatrixXd& x) const {
@@ -81,7 +109,9 @@ Prediction Kriging::predict(const Eigen::MatrixXd& x) const {
   const Eigen::VectorXd z = trend * gls_.beta() + cross.transpose() * gls_.weights();
   const double variance = hyperparameters_.process_variance;
   const Eigen::VectorXd sd = (variance * gls_.variance_factor(cross, trend)).cwiseSqrt();
-  return {scale_.restore(z), sd, variance * hyperparameters_.nugget};
+  double run_noise = variance * hyperparameters_.nugget;
+  if (data_.has_noise()) run_noise += data_.pooled_run_variance();
+  return {scale_.restore(z), sd, run_noise};
 }
 
 Validation Kriging::closed_form_loo() const {
@@ -108,6 +138,7 @@ nlohmann::json Kriging::to_json() const {
       {"trend", to_string(form_.trend)},
       {"length_scales", std::vector<double>(scales.data(), scales.data() + scales.size())},
       {"nugget", hyperparameters_.nugget},
+      {"noise", noise_name(data_.has_noise(), hyperparameters_.nugget)},
       {"process_variance", hyperparameters_.process_variance},
       {"jitter", jitter()},
       {"log_likelihood", log_likelihood()},
@@ -124,8 +155,13 @@ std::unique_ptr<Kriging> Kriging::from_json(const nlohmann::json& record) {
       section.at("nugget").get<double>(), section.at("process_variance").get<double>()};
   const KrigingForm form{kernel_kind_from_name(section.at("kernel").get<std::string>()),
                          polynomial_degree_from_name(section.at("trend").get<std::string>())};
-  return std::make_unique<Kriging>(training_data_from_json(record), form,
-                                   std::move(hyperparameters));
+  TrainingData data = training_data_from_json(record);
+  if (section.value("noise", "") == "replicates" && !data.has_noise()) {
+    throw std::invalid_argument(
+        "a kriging record with replicate noise needs the training data's noise_variance and "
+        "replicates");
+  }
+  return std::make_unique<Kriging>(std::move(data), form, std::move(hyperparameters));
 }
 
 }  // namespace dmls::optimizer

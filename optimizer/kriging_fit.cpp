@@ -15,8 +15,10 @@ namespace {
 /// than any real one, yet finite so BOBYQA's quadratic models stay sane.
 constexpr double infeasible_penalty = 1e10;
 
-/// The concentrated negative log-likelihood as a function of log length-scales followed, when
-/// the nugget is estimated, by its log.
+/// The negative log-likelihood of the standardised responses as a function of the log
+/// length-scales followed, when the nugget is estimated, by its log and, when the data's noise is
+/// known, by the log process variance (standardised units). Without known noise the likelihood is
+/// concentrated over the process variance.
 class Likelihood {
  public:
   Likelihood(const TrainingData& data, const KrigingOptions& options)
@@ -24,41 +26,58 @@ class Likelihood {
         basis_(options.form.trend, data.space().dimension()),
         x_(data.cube_x()),
         trend_(basis_.evaluate(x_)),
-        z_(Standardisation::of(data.y()).apply(data.y())) {}
+        z_(Standardisation::of(data.y()).apply(data.y())) {
+    if (!data.has_noise()) return;
+    const double sd = Standardisation::of(data.y()).sd;
+    noise_z_ = data.noise_variance() / (sd * sd);
+  }
 
-  Eigen::Index parameters() const { return x_.cols() + (options_.estimate_nugget ? 1 : 0); }
+  bool known_noise() const { return noise_z_.size() > 0; }
+
+  Eigen::Index parameters() const {
+    return x_.cols() + (options_.estimate_nugget ? 1 : 0) + (known_noise() ? 1 : 0);
+  }
 
   std::vector<double> lower() const {
-    return bounds(options_.min_length_scale, options_.min_nugget);
+    return bounds(options_.min_length_scale, options_.min_nugget, options_.min_process_variance);
   }
   std::vector<double> upper() const {
-    return bounds(options_.max_length_scale, options_.max_nugget);
+    return bounds(options_.max_length_scale, options_.max_nugget, options_.max_process_variance);
   }
 
   double negative(const std::vector<double>& theta) const {
     try {
-      return -condition(theta).profile_log_likelihood();
+      if (!known_noise()) return -condition(theta).profile_log_likelihood();
+      return -condition(theta).log_likelihood(variance(theta));
     } catch (const std::invalid_argument&) {
       return infeasible_penalty;
     }
   }
 
   GeneralisedLeastSquares condition(const std::vector<double>& theta) const {
+    const Eigen::VectorXd relative_noise =
+        known_noise() ? Eigen::VectorXd(noise_z_ / variance(theta)) : Eigen::VectorXd();
     return condition_kriging(options_.form.kernel, x_, trend_, z_, length_scales(theta),
-                             nugget(theta));
+                             nugget(theta), relative_noise);
   }
 
   Eigen::VectorXd length_scales(const std::vector<double>& theta) const {
     return Eigen::Map<const Eigen::VectorXd>(theta.data(), x_.cols()).array().exp();
   }
   double nugget(const std::vector<double>& theta) const {
-    return options_.estimate_nugget ? std::exp(theta.back()) : 0.0;
+    return options_.estimate_nugget ? std::exp(theta[static_cast<std::size_t>(x_.cols())]) : 0.0;
+  }
+  /// The process variance in standardised units: searched when the noise is known, otherwise
+  /// the closed-form maximiser of the concentrated likelihood.
+  double variance(const std::vector<double>& theta) const {
+    return known_noise() ? std::exp(theta.back()) : condition(theta).profile_variance();
   }
 
  private:
-  std::vector<double> bounds(double length_scale, double nugget) const {
+  std::vector<double> bounds(double length_scale, double nugget, double variance) const {
     std::vector<double> b(static_cast<std::size_t>(x_.cols()), std::log(length_scale));
     if (options_.estimate_nugget) b.push_back(std::log(nugget));
+    if (known_noise()) b.push_back(std::log(variance));
     return b;
   }
 
@@ -67,6 +86,7 @@ class Likelihood {
   Eigen::MatrixXd x_;
   Eigen::MatrixXd trend_;
   Eigen::VectorXd z_;
+  Eigen::VectorXd noise_z_;  ///< the data's noise over the responses' sample variance, or empty
 };
 
 void check(const KrigingOptions& options) {
@@ -79,6 +99,10 @@ void check(const KrigingOptions& options) {
   if (options.estimate_nugget &&
       !(0.0 < options.min_nugget && options.min_nugget < options.max_nugget)) {
     throw std::invalid_argument("kriging nugget bounds need 0 < min < max");
+  }
+  if (!(0.0 < options.min_process_variance &&
+        options.min_process_variance < options.max_process_variance)) {
+    throw std::invalid_argument("kriging process-variance bounds need 0 < min < max");
   }
 }
 
@@ -118,7 +142,7 @@ std::unique_ptr<Kriging> fit_kriging(TrainingData data, const KrigingOptions& op
   const std::vector<double> theta = best_parameters(likelihood, options);
   const double sd = Standardisation::of(data.y()).sd;
   KrigingHyperparameters hyperparameters{likelihood.length_scales(theta), likelihood.nugget(theta),
-                                         likelihood.condition(theta).profile_variance() * sd * sd};
+                                         likelihood.variance(theta) * sd * sd};
   return std::make_unique<Kriging>(std::move(data), options.form, std::move(hyperparameters));
 }
 

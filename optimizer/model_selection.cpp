@@ -15,9 +15,12 @@ struct Fitter {
   }
 };
 
-std::string label(const ModelSpec& spec) {
+/// The name the model fitted to these data will have (Kriging::name), known before fitting so
+/// that a candidate which fails is named alike.
+std::string label(const ModelSpec& spec, const TrainingData& data) {
   if (const auto* degree = std::get_if<PolynomialDegree>(&spec)) return to_string(*degree);
-  return to_string(std::get<KrigingOptions>(spec).form);
+  const auto& options = std::get<KrigingOptions>(spec);
+  return kriging_label(options.form, options.estimate_nugget, data.has_noise());
 }
 
 std::vector<ModelSpec> candidates_with(const KrigingOptions& kriging) {
@@ -25,21 +28,28 @@ std::vector<ModelSpec> candidates_with(const KrigingOptions& kriging) {
   matern.form.kernel = KernelKind::matern52;
   KrigingOptions gaussian = kriging;
   gaussian.form.kernel = KernelKind::squared_exponential;
-  return {PolynomialDegree::linear, PolynomialDegree::interactions, PolynomialDegree::quadratic,
-          matern, gaussian};
+  std::vector<ModelSpec> candidates{PolynomialDegree::linear, PolynomialDegree::interactions,
+                                    PolynomialDegree::quadratic, matern, gaussian};
+  // After the interpolators, so that it wins only when leave-one-out strictly prefers smoothing;
+  // when the nugget is already asked for, the Matérn candidate above is this one.
+  if (!kriging.estimate_nugget) {
+    KrigingOptions smoothing = matern;
+    smoothing.estimate_nugget = true;
+    candidates.emplace_back(smoothing);
+  }
+  return candidates;
 }
 
 }  // namespace
 
 ModelSpec model_from_name(const std::string& name, const KrigingOptions& kriging) {
   if (name == "kriging") return kriging;
-  try {
-    return polynomial_degree_from_name(name);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("unknown model '" + name +
-                                "'; use auto, kriging, linear, interactions, quadratic or "
-                                "constant");
+  for (const PolynomialDegree degree :
+       {PolynomialDegree::linear, PolynomialDegree::interactions, PolynomialDegree::quadratic}) {
+    if (name == to_string(degree)) return degree;
   }
+  throw std::invalid_argument("unknown model '" + name +
+                              "'; use auto, kriging, linear, interactions or quadratic");
 }
 
 std::unique_ptr<Surrogate> fit_model(const TrainingData& data, const ModelSpec& spec) {
@@ -60,7 +70,7 @@ Selection select_by_loo(const TrainingData& data, const std::vector<ModelSpec>& 
   Selection selection;
   std::string failures;
   for (const ModelSpec& spec : candidates) {
-    CandidateFit record{label(spec)};
+    CandidateFit record{label(spec, data)};
     try {
       std::unique_ptr<Surrogate> model = fit_model(data, spec);
       record.loo_rmse = model->leave_one_out().rmse;
@@ -83,7 +93,7 @@ Selection fit_by_name(const TrainingData& data, const std::string& model,
   if (model == "auto") return select_by_loo(data, candidates_with(kriging));
   const ModelSpec spec = model_from_name(model, kriging);
   Selection selection{fit_model(data, spec), {}};
-  selection.candidates.push_back({label(spec), selection.model->leave_one_out().rmse, ""});
+  selection.candidates.push_back({label(spec, data), selection.model->leave_one_out().rmse, ""});
   return selection;
 }
 

@@ -15,14 +15,19 @@ namespace dmls::optimizer {
 /// A model to fit: a polynomial response surface of some degree, or kriging.
 using ModelSpec = std::variant<PolynomialDegree, KrigingOptions>;
 
-/// "constant", "linear", "interactions", "quadratic" or "kriging" (with these options). Throws
-/// std::invalid_argument listing the names.
+/// "linear", "interactions", "quadratic" or "kriging" (with these options): the campaign
+/// schema's surrogate.model choices other than "auto". A constant surface fits no factor effect,
+/// so it is no model to choose by name (PolynomialSurface still builds one, and surrogate.json
+/// still reads one). Throws std::invalid_argument listing the names.
 ModelSpec model_from_name(const std::string& name, const KrigingOptions& kriging = {});
 std::unique_ptr<Surrogate> fit_model(const TrainingData& data, const ModelSpec& spec);
 SurrogateFactory factory_for(ModelSpec spec);
 
 /// linear, interactions, quadratic, kriging (Matérn-5/2), kriging (squared exponential), each
-/// with a constant trend: simplest first.
+/// with a constant trend, then kriging (Matérn-5/2, constant trend) with an estimated nugget:
+/// simplest first, and smoothing last, so that a noisy response without replicates is smoothed
+/// when leave-one-out prefers it. Kriging candidates use the data's known noise when there is
+/// some (stochastic kriging).
 std::vector<ModelSpec> default_candidates();
 
 /// How a candidate fared.
@@ -45,7 +50,8 @@ Selection select_by_loo(const TrainingData& data,
                         const std::vector<ModelSpec>& candidates = default_candidates());
 
 /// `model` as in the campaign file: "auto" selects among default_candidates() (with these
-/// kriging options), any other name fits that model alone.
+/// kriging options; no separate nugget candidate when they already estimate one), any other name
+/// fits that model alone.
 Selection fit_by_name(const TrainingData& data, const std::string& model,
                       const KrigingOptions& kriging = {});
 

@@ -62,6 +62,16 @@ FactorSpace factors_from_json(const nlohmann::json& factors) {
   return FactorSpace(std::move(list));
 }
 
+/// x and y, and the noise only when it is known: records of data without it keep their old form.
+nlohmann::json training_json(const TrainingData& data) {
+  nlohmann::json training = {{"x", matrix_json(data.x())}, {"y", vector_json(data.y())}};
+  if (data.has_noise()) {
+    training["noise_variance"] = vector_json(data.noise_variance());
+    training["replicates"] = vector_json(data.replicates());
+  }
+  return training;
+}
+
 nlohmann::json validation_json(const Validation& v) {
   return {{"rmse", v.rmse},
           {"q2", v.q2},
@@ -100,7 +110,7 @@ nlohmann::json surrogate_record(const Surrogate& surrogate, const std::string& m
           {"model", model},
           {"name", surrogate.name()},
           {"factors", factors_json(data.space())},
-          {"training", {{"x", matrix_json(data.x())}, {"y", vector_json(data.y())}}},
+          {"training", training_json(data)},
           {"loo", validation_json(surrogate.leave_one_out())}};
 }
 
@@ -108,7 +118,13 @@ TrainingData training_data_from_json(const nlohmann::json& record) {
   FactorSpace space = factors_from_json(record.at("factors"));
   const nlohmann::json& training = record.at("training");
   Eigen::MatrixXd x = matrix_from_json(training.at("x"), space.dimension());
-  return TrainingData(std::move(space), std::move(x), vector_from_json(training.at("y")));
+  Eigen::VectorXd y = vector_from_json(training.at("y"));
+  if (!training.contains("noise_variance")) {
+    return TrainingData(std::move(space), std::move(x), std::move(y));
+  }
+  return TrainingData(std::move(space), std::move(x), std::move(y),
+                      vector_from_json(training.at("noise_variance")),
+                      vector_from_json(training.at("replicates")));
 }
 
 std::unique_ptr<Surrogate> surrogate_from_json(const nlohmann::json& record) {

@@ -16,7 +16,9 @@ namespace dmls::optimizer {
 
 /// The header shared by every model's record; `model` names the kind for surrogate_from_json.
 nlohmann::json surrogate_record(const Surrogate& surrogate, const std::string& model);
-/// The factors and training data of a record.
+/// The factors and training data of a record, with the responses' noise when it was recorded;
+/// records without it (written before noise was recorded, or of data without known noise) read
+/// as noise unknown.
 TrainingData training_data_from_json(const nlohmann::json& record);
 /// The model a record describes. Throws std::invalid_argument for a malformed record or an
 /// unknown model.

@@ -1,6 +1,7 @@
 #include "optimizer/training_data.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +34,26 @@ void check_finite(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
   }
 }
 
+void check_noise(const Eigen::VectorXd& y, const Eigen::VectorXd& noise_variance,
+                 const Eigen::VectorXd& replicates) {
+  if (noise_variance.size() != y.size() || replicates.size() != y.size()) {
+    throw std::invalid_argument(
+        "give one noise variance and one replicate count per response: got " +
+        std::to_string(noise_variance.size()) + " and " + std::to_string(replicates.size()) +
+        " for " + std::to_string(y.size()) + " responses");
+  }
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
+    if (!std::isfinite(noise_variance(i)) || noise_variance(i) < 0.0) {
+      throw std::invalid_argument("the noise variance of point " + std::to_string(i) +
+                                  " must be finite and >= 0");
+    }
+    if (!std::isfinite(replicates(i)) || replicates(i) < 1.0) {
+      throw std::invalid_argument("point " + std::to_string(i) +
+                                  " needs a finite replicate count of at least 1");
+    }
+  }
+}
+
 }  // namespace
 
 TrainingData::TrainingData(FactorSpace space, Eigen::MatrixXd x, Eigen::VectorXd y)
@@ -43,19 +64,43 @@ TrainingData::TrainingData(FactorSpace space, Eigen::MatrixXd x, Eigen::VectorXd
   if (!cube_x_.allFinite()) {
     throw std::invalid_argument("a point has a non-positive value of a log-scale factor");
   }
+  replicates_ = Eigen::VectorXd::Ones(y_.size());
+}
+
+TrainingData::TrainingData(FactorSpace space, Eigen::MatrixXd x, Eigen::VectorXd y,
+                           Eigen::VectorXd noise_variance, Eigen::VectorXd replicates)
+    : TrainingData(std::move(space), std::move(x), std::move(y)) {
+  check_noise(y_, noise_variance, replicates);
+  noise_variance_ = std::move(noise_variance);
+  replicates_ = std::move(replicates);
+}
+
+double TrainingData::pooled_run_variance() const {
+  if (!has_noise()) return std::numeric_limits<double>::quiet_NaN();
+  const Eigen::ArrayXd run_variance = replicates_.array() * noise_variance_.array();
+  const Eigen::ArrayXd dof = replicates_.array() - 1.0;
+  const double total_dof = dof.sum();
+  if (!(total_dof > 0.0)) return run_variance.mean();
+  return (dof * run_variance).sum() / total_dof;
 }
 
 TrainingData TrainingData::subset(const std::vector<Eigen::Index>& rows) const {
   const auto count = static_cast<Eigen::Index>(rows.size());
   Eigen::MatrixXd x(count, x_.cols());
   Eigen::VectorXd y(count);
+  Eigen::VectorXd noise_variance(has_noise() ? count : 0);
+  Eigen::VectorXd replicates(count);
   for (Eigen::Index k = 0; k < count; ++k) {
     const Eigen::Index row = rows[static_cast<std::size_t>(k)];
     if (row < 0 || row >= size()) throw std::out_of_range("training row out of range");
     x.row(k) = x_.row(row);
     y(k) = y_(row);
+    replicates(k) = replicates_(row);
+    if (has_noise()) noise_variance(k) = noise_variance_(row);
   }
-  return TrainingData(space_, std::move(x), std::move(y));
+  if (!has_noise()) return TrainingData(space_, std::move(x), std::move(y));
+  return TrainingData(space_, std::move(x), std::move(y), std::move(noise_variance),
+                      std::move(replicates));
 }
 
 TrainingData TrainingData::with(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) const {
@@ -65,7 +110,13 @@ TrainingData TrainingData::with(const Eigen::MatrixXd& x, const Eigen::VectorXd&
   Eigen::VectorXd all_y(y_.size() + y.size());
   all_x << x_, x;
   all_y << y_, y;
-  return TrainingData(space_, std::move(all_x), std::move(all_y));
+  if (!has_noise()) return TrainingData(space_, std::move(all_x), std::move(all_y));
+  Eigen::VectorXd all_noise(all_y.size());
+  Eigen::VectorXd all_replicates(all_y.size());
+  all_noise << noise_variance_, Eigen::VectorXd::Constant(y.size(), pooled_run_variance());
+  all_replicates << replicates_, Eigen::VectorXd::Ones(y.size());
+  return TrainingData(space_, std::move(all_x), std::move(all_y), std::move(all_noise),
+                      std::move(all_replicates));
 }
 
 void require_points_for(const TrainingData& data, Eigen::Index coefficients,

@@ -4,7 +4,7 @@ target_sources(dmls_tests PRIVATE
   test_cross_validation.cpp
   test_ego.cpp
   test_expected_improvement.cpp
-  test_failure_exclusion.cpp
+  test_ball_exclusion.cpp
   test_kriging.cpp
   test_optimize.cpp
   test_polynomial.cpp
