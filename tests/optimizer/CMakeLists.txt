@@ -1,14 +1,18 @@
 # Tests of optimizer/: surrogates, validation, optimisation, EGO and sensitivity, all against
 # known answers (analytic functions, hand-computed fits, brute-force refits).
 target_sources(dmls_tests PRIVATE
+  test_anova.cpp
+  test_ball_exclusion.cpp
   test_cross_validation.cpp
   test_ego.cpp
   test_expected_improvement.cpp
-  test_ball_exclusion.cpp
   test_kriging.cpp
+  test_noise_summary.cpp
   test_optimize.cpp
   test_polynomial.cpp
   test_sobol.cpp
+  test_stochastic_kriging.cpp
   test_surrogate_json.cpp
+  test_training_noise.cpp
   test_unit_cube.cpp
 )

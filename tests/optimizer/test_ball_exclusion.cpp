@@ -35,11 +35,11 @@ TEST(BallExclusion, ExcludesABallOnTheUnitCube) {
   // each coordinate is inside, but the point is 0.113 > 0.1 from the centre on the cube.
   const FactorSpace space({{"a", {0.0, 10.0, false}}, {"b", {0.0, 1000.0, false}}});
   expect_probes(BallExclusion(space, point(5.0, 500.0).transpose(), 0.1), {{5.0, 500.0, true},
-                                                                              {5.99, 500.0, true},
-                                                                              {5.0, 401.0, true},
-                                                                              {6.01, 500.0, false},
-                                                                              {5.0, 399.0, false},
-                                                                              {5.8, 580.0, false}});
+                                                                           {5.99, 500.0, true},
+                                                                           {5.0, 401.0, true},
+                                                                           {6.01, 500.0, false},
+                                                                           {5.0, 399.0, false},
+                                                                           {5.8, 580.0, false}});
 }
 
 TEST(BallExclusion, MeasuresLogScaledFactorsByRatio) {
@@ -66,8 +66,8 @@ TEST(BallExclusion, BadInputThrows) {
   const FactorSpace space({{"a", {0.0, 1.0, false}}, {"b", {0.0, 1.0, false}}});
   EXPECT_THROW(BallExclusion(space, Eigen::MatrixXd::Zero(1, 3), 0.1), std::invalid_argument);
   EXPECT_THROW(
-      BallExclusion(
-          space, Eigen::MatrixXd::Constant(1, 2, std::numeric_limits<double>::quiet_NaN()), 0.1),
+      BallExclusion(space,
+                    Eigen::MatrixXd::Constant(1, 2, std::numeric_limits<double>::quiet_NaN()), 0.1),
       std::invalid_argument);
   EXPECT_THROW(BallExclusion(space, Eigen::MatrixXd::Zero(1, 2), -0.1), std::invalid_argument);
   EXPECT_THROW(

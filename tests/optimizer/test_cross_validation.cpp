@@ -82,7 +82,7 @@ TEST(CrossValidation, AutoPicksTheQuadraticForQuadraticData) {
   const TrainingData data = t::lhs_data(quadratic, t::branin_space(), 16, 8);
   const Selection selection = fit_by_name(data, "auto");
   EXPECT_EQ(selection.model->name(), "quadratic");
-  ASSERT_EQ(selection.candidates.size(), 5u);
+  ASSERT_EQ(selection.candidates.size(), 6u);
   for (const CandidateFit& c : selection.candidates) EXPECT_TRUE(c.failure.empty()) << c.name;
 }
 
@@ -99,10 +99,38 @@ TEST(CrossValidation, AutoSkipsModelsWithTooFewPoints) {
   // 8 points in 3 factors: linear (4) fits, interactions (7) and quadratic (10) do not.
   const TrainingData data = t::lhs_data(t::ishigami, t::ishigami_space(), 8, 2);
   const Selection selection = fit_by_name(data, "auto");
-  ASSERT_EQ(selection.candidates.size(), 5u);
+  ASSERT_EQ(selection.candidates.size(), 6u);
   EXPECT_TRUE(selection.candidates[0].failure.empty());
   EXPECT_NE(selection.candidates[1].failure.find("needs at least 9 points"), std::string::npos);
   EXPECT_NE(selection.candidates[2].failure.find("needs at least 12 points"), std::string::npos);
+}
+
+// Forrester plus N(0, 1) single runs at 30 points: the interpolators chase the noise, and
+// leave-one-out prefers the nugget candidate, which comes last.
+TEST(CrossValidation, AutoSmoothsANoisyResponse) {
+  const FactorSpace space = t::forrester_space();
+  const Eigen::MatrixXd x = t::lhs_points(space, 30, 6);
+  const TrainingData data(space, x, t::noisy_runs(t::forrester, x, 1, 1.0, 8).col(0));
+  const Selection selection = fit_by_name(data, "auto");
+  ASSERT_EQ(selection.candidates.size(), 6u);
+  EXPECT_EQ(selection.candidates.back().name, "kriging (matern52, constant trend, nugget)");
+  EXPECT_EQ(selection.model->name(), "kriging (matern52, constant trend, nugget)");
+  // When the nugget is asked for already, the Matérn candidate is the smoothing one.
+  KrigingOptions nugget;
+  nugget.estimate_nugget = true;
+  EXPECT_EQ(fit_by_name(data, "auto", nugget).candidates.size(), 5u);
+}
+
+// With known noise every kriging candidate is stochastic kriging.
+TEST(CrossValidation, AutoUsesKnownNoise) {
+  const FactorSpace space = t::branin_space();
+  const TrainingData data =
+      t::replicated_data(t::branin, space, t::lhs_points(space, 20, 8), 4, 2.0, 9);
+  const Selection selection = fit_by_name(data, "auto");
+  EXPECT_EQ(selection.candidates[3].name, "kriging (matern52, constant trend, replicate noise)");
+  EXPECT_EQ(selection.candidates[5].name,
+            "kriging (matern52, constant trend, nugget, replicate noise)");
+  for (const CandidateFit& c : selection.candidates) EXPECT_TRUE(c.failure.empty()) << c.name;
 }
 
 TEST(CrossValidation, NamedModelsAndUnknownNames) {
@@ -117,6 +145,8 @@ TEST(CrossValidation, NamedModelsAndUnknownNames) {
     EXPECT_NE(message.find("unknown model 'cubic'"), std::string::npos) << message;
     EXPECT_NE(message.find("auto, kriging"), std::string::npos) << message;
   }
+  // Not a surrogate.model choice of the campaign schema: a constant fits no factor effect.
+  EXPECT_THROW(fit_by_name(data, "constant"), std::invalid_argument);
 }
 
 TEST(CrossValidation, ConstantResponseIsReportedOnce) {

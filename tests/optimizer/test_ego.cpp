@@ -108,6 +108,50 @@ TEST(Ego, FailedPointsAreNotProposedAgain) {
   EXPECT_GT(data.size(), initial.rows()) << "the search stayed stuck at the failing band";
 }
 
+// Noisy Branin means (4 runs of sd 5) at 12 points, a batch of 5 with a wide separation of 0.2
+// (a fifth of each range): every proposal keeps it to every training point and to the others.
+TEST(Ego, NoisyBatchPointsKeepTheirSeparation) {
+  const FactorSpace space = t::branin_space();
+  const TrainingData data =
+      t::replicated_data(t::branin, space, t::lhs_points(space, 12, 3), 4, 5.0, 17);
+  const SurrogateFactory fit = [](const TrainingData& d) -> std::unique_ptr<Surrogate> {
+    return fit_kriging(d);
+  };
+  ASSERT_GT(fit(data)->predict(data.x().topRows(1)).noise_variance, 0.0);
+  for (const BatchStrategy strategy :
+       {BatchStrategy::kriging_believer, BatchStrategy::constant_liar}) {
+    BatchRequest request{SearchSpace::whole(space), Sense::minimise, 5, strategy};
+    request.min_separation = 0.2;
+    const Batch batch = propose_batch(data, fit, request);
+    const Eigen::MatrixXd cube = space.cube().to_cube(batch.points);
+    const Eigen::MatrixXd training = data.cube_x();
+    for (Eigen::Index i = 0; i < cube.rows(); ++i) {
+      EXPECT_GT(batch.acquisition(i), 0.0) << i;
+      for (Eigen::Index j = 0; j < training.rows(); ++j) {
+        EXPECT_GE((cube.row(i) - training.row(j)).norm(), 0.2) << i << " to training " << j;
+      }
+      for (Eigen::Index j = 0; j < i; ++j) {
+        EXPECT_GE((cube.row(i) - cube.row(j)).norm(), 0.2) << i << ", " << j;
+      }
+    }
+  }
+}
+
+// Maximising -f is minimising f: the same noisy data, negated, give the same first proposal.
+TEST(Ego, NoisyMaximisationMirrorsMinimisation) {
+  const FactorSpace space = t::forrester_space();
+  const TrainingData data =
+      t::replicated_data(t::forrester, space, t::lhs_points(space, 8, 2), 4, 0.5, 3);
+  const TrainingData negated(space, data.x(), -data.y(), data.noise_variance(), data.replicates());
+  const SurrogateFactory fit = [](const TrainingData& d) -> std::unique_ptr<Surrogate> {
+    return fit_kriging(d);
+  };
+  const Batch low = propose_batch(data, fit, {SearchSpace::whole(space), Sense::minimise});
+  const Batch high = propose_batch(negated, fit, {SearchSpace::whole(space), Sense::maximise});
+  EXPECT_NEAR(low.points(0, 0), high.points(0, 0), 1e-6);
+  EXPECT_NEAR(low.acquisition(0), high.acquisition(0), 1e-9);
+}
+
 TEST(Ego, BadArgumentsThrow) {
   const FactorSpace space = t::forrester_space();
   EXPECT_THROW(minimise_by_ego(t::forrester, space, Eigen::MatrixXd::Zero(5, 2), 1, 1),

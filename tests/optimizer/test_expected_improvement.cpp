@@ -46,6 +46,29 @@ TEST(ExpectedImprovement, EqualsTheIntegralOfTheImprovement) {
   EXPECT_NEAR(expected_improvement(mean, sd, best), integral, 1e-9);
 }
 
+// gain 1, sd 2 as above (EI = 1.3955931149), noise sd 1.5: factor 1 - 1.5 / sqrt(4 + 2.25) = 0.4.
+TEST(AugmentedExpectedImprovement, MatchesTheClosedForm) {
+  const double ei = 0.6914624613 + 2.0 * 0.3520653268;
+  EXPECT_NEAR(augmented_expected_improvement(0.0, 2.0, 1.0, 1.5), 0.4 * ei, 1e-9);
+  // Without noise it is EI, exactly.
+  EXPECT_EQ(augmented_expected_improvement(0.0, 2.0, 1.0, 0.0),
+            expected_improvement(0.0, 2.0, 1.0));
+}
+
+// At a point whose mean is known ever better (sd -> 0) another noisy run there is worth nothing,
+// even where the mean beats the effective best; without noise EI stays the plain gain.
+TEST(AugmentedExpectedImprovement, VanishesAtAWellKnownPoint) {
+  double previous = augmented_expected_improvement(0.5, 1.0, 1.0, 0.3);
+  for (const double sd : {1e-1, 1e-2, 1e-3, 1e-4}) {
+    const double aei = augmented_expected_improvement(0.5, sd, 1.0, 0.3);
+    EXPECT_LT(aei, previous) << sd;
+    EXPECT_LT(aei, 0.5 * sd / 0.3 + 1e-12) << sd;  // (1 - 0.3 / hypot) <= sd / 0.3 and EI ~ 0.5
+    previous = aei;
+  }
+  EXPECT_EQ(augmented_expected_improvement(0.5, 0.0, 1.0, 0.3), 0.0);
+  EXPECT_DOUBLE_EQ(expected_improvement(0.5, 1e-4, 1.0), 0.5);
+}
+
 TEST(ExpectedImprovement, ProbabilityOfFeasibility) {
   EXPECT_DOUBLE_EQ(probability_of_feasibility(2.0, 1.0, Relation::at_most, 2.0), 0.5);
   EXPECT_NEAR(probability_of_feasibility(0.0, 1.0, Relation::at_most, 1.959963985), 0.975, 1e-9);

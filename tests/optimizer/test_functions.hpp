@@ -2,9 +2,13 @@
 // Analytic test functions with known optima and sensitivity indices, and small helpers shared
 // by the optimizer tests.
 
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <numbers>
 
 #include "design/latin_hypercube.hpp"
@@ -65,6 +69,35 @@ template <class Function>
 TrainingData lhs_data(Function f, const FactorSpace& space, int n, std::uint64_t seed) {
   const Eigen::MatrixXd x = lhs_points(space, n, seed);
   return TrainingData(space, x, evaluate(f, x));
+}
+
+/// f at each point plus independent N(0, sigma²) noise, `runs` times: row i holds point i's runs.
+/// Seeded (GSL's Mersenne twister), so every test sees the same noise.
+template <class Function>
+Eigen::MatrixXd noisy_runs(Function f, const Eigen::MatrixXd& points, int runs, double sigma,
+                           unsigned long seed) {
+  const std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937),
+                                                         gsl_rng_free);
+  gsl_rng_set(rng.get(), seed);
+  Eigen::MatrixXd values(points.rows(), runs);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const double truth = f(points.row(i).transpose());
+    for (int r = 0; r < runs; ++r) values(i, r) = truth + gsl_ran_gaussian(rng.get(), sigma);
+  }
+  return values;
+}
+
+/// A replicated campaign's data: each point's mean of `runs` noisy runs, with the variance of
+/// that mean (sample variance / runs) and the run count.
+template <class Function>
+TrainingData replicated_data(Function f, const FactorSpace& space, const Eigen::MatrixXd& points,
+                             int runs, double sigma, unsigned long seed) {
+  const Eigen::MatrixXd values = noisy_runs(f, points, runs, sigma, seed);
+  const Eigen::VectorXd means = values.rowwise().mean();
+  const Eigen::VectorXd sample_variance =
+      (values.colwise() - means).rowwise().squaredNorm() / static_cast<double>(runs - 1);
+  return TrainingData(space, points, means, sample_variance / static_cast<double>(runs),
+                      Eigen::VectorXd::Constant(points.rows(), runs));
 }
 
 /// A regular grid of m points per axis over a 1- or 2-D space.
