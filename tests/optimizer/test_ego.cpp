@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "optimizer/ego.hpp"
+#include "optimizer/expected_improvement.hpp"
 #include "optimizer/kriging_fit.hpp"
 #include "optimizer/polynomial_surface.hpp"
 #include "test_functions.hpp"
@@ -135,6 +136,28 @@ TEST(Ego, NoisyBatchPointsKeepTheirSeparation) {
       }
     }
   }
+}
+
+// With noise the acquisition is AEI against the effective best: the model's mean at the training
+// point minimising mean + sd, not the best (lucky) observed mean.
+TEST(Ego, NoisyAcquisitionIsAugmentedExpectedImprovement) {
+  const FactorSpace space = t::forrester_space();
+  const TrainingData data =
+      t::replicated_data(t::forrester, space, t::lhs_points(space, 8, 2), 2, 1.0, 5);
+  const std::unique_ptr<Kriging> model = fit_kriging(data);
+  const Prediction at_data = model->predict(data.x());
+  Eigen::Index effective = 0;
+  (at_data.mean + at_data.sd).minCoeff(&effective);
+  const double effective_best = at_data.mean(effective);
+  ASSERT_GT(std::abs(effective_best - data.y().minCoeff()), 0.05);
+  const Batch batch = propose_batch(
+      data, [](const TrainingData& d) -> std::unique_ptr<Surrogate> { return fit_kriging(d); },
+      {SearchSpace::whole(space)});
+  const Prediction p = model->predict(batch.points.topRows(1));
+  EXPECT_NEAR(batch.acquisition(0),
+              augmented_expected_improvement(p.mean(0), p.sd(0), effective_best,
+                                             std::sqrt(p.noise_variance)),
+              1e-12);
 }
 
 // Maximising -f is minimising f: the same noisy data, negated, give the same first proposal.
