@@ -16,3 +16,5 @@ target_sources(dmls_tests PRIVATE
   test_training_noise.cpp
   test_unit_cube.cpp
 )
+# The noisy test data draw their noise from GSL's generators (test_functions.hpp).
+target_link_libraries(dmls_tests PRIVATE GSL::gsl)
