@@ -3,16 +3,20 @@
 add_library(dmls_study STATIC
   campaign/analysis_hdf5.cpp
   campaign/analysis_settings.cpp
+  campaign/better_point.cpp
   campaign/campaign_analysis.cpp
   campaign/campaign_optimum.cpp
   campaign/campaign_jobs.cpp
   campaign/campaign_plan.cpp
   campaign/campaign_runner.cpp
   campaign/campaign_store.cpp
+  campaign/design_checks.cpp
   campaign/mpi_launch.cpp
+  campaign/point_means.cpp
   campaign/point_slice.cpp
   campaign/prediction.cpp
   campaign/refinement.cpp
+  campaign/replicates.cpp
   campaign/response_models.cpp
   campaign/responses.cpp
   campaign/response_selection.cpp

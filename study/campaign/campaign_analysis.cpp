@@ -37,7 +37,7 @@ std::size_t objective_index(const AnalysisSettings& settings) {
 }
 
 void refine(const config::Config& config, const AnalysisSettings& settings, Plan& plan,
-            const std::map<int, PointRecord>& records, const RunAddedPoints& run_added) {
+            const Records& records, const RunAddedPoints& run_added) {
   for (int round = 1; round <= settings.rounds; ++round) {
     if (has_round(plan, round)) continue;
     const ResponseFits fits = fit_responses(config, settings, plan, records);
@@ -73,11 +73,17 @@ void report_optimum(const AnalysisSettings& settings,
     spdlog::info("  constraint {}: {:.6g} (limit {:.6g}){}{}", c.name, c.value, c.limit,
                  c.satisfied ? "" : " violated", c.active ? ", active" : "");
   }
+  for (const optimizer::VariableResult& v : optimum.variables) {
+    if (v.bound == optimizer::BoundStatus::interior) continue;
+    spdlog::warn("the optimum lies on the {} bound of {}: the best setting may lie beyond the "
+                 "design's range; widen the range",
+                 optimizer::to_string(v.bound), v.name);
+  }
 }
 
 /// Returns the optimum (every factor), through which the surrogate tables are drawn.
 Eigen::VectorXd optimise_and_verify(const config::Config& config, const AnalysisSettings& settings,
-                                    Plan& plan, const std::map<int, PointRecord>& records,
+                                    Plan& plan, const Records& records,
                                     const CampaignStore& store, const ResponseFits& fits,
                                     const RunAddedPoints& run_added) {
   const CampaignProblem problem = make_problem(config, settings, plan, fits);
@@ -93,12 +99,30 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
       run_added(*verification, 1);
     }
   }
-  const nlohmann::json record = optimum_json(settings, plan, fits, optimum, verification, records);
+  const nlohmann::json record = optimum_json(config, settings, plan, fits, optimum, verification, records);
   if (verification && record["verification"].contains("comparison")) {
     const auto& objective = record["verification"]["comparison"][*settings.objective];
-    spdlog::info("verification of {}: predicted {:.6g} ± {:.3g}, simulated {:.6g}",
+    const int n = objective["simulated_n"].get<int>();
+    const std::string interval =
+        n >= 2 ? fmt::format(" ± {:.3g} (95 %, {} replicates)",
+                             objective["simulated_interval_95"].get<double>(), n)
+               : "";
+    spdlog::info("verification of {}: predicted {:.6g} ± {:.3g}, simulated {:.6g}{}",
                  *settings.objective, objective["predicted"].get<double>(),
-                 objective["sd"].get<double>(), objective["simulated"].get<double>());
+                 objective["sd"].get<double>(), objective["simulated"].get<double>(), interval);
+  }
+  if (record.contains("better_point_run")) {
+    const auto& better = record["better_point_run"];
+    const bool significant = better["significant"].get<bool>();
+    spdlog::log(significant || better["p_value"].is_null() ? spdlog::level::warn
+                                                           : spdlog::level::info,"point {} already run is better than the verified optimum: {} {:.6g} against "
+                 "{:.6g}{}",
+                 better["id"].get<int>(), *settings.objective, better["mean"].get<double>(),
+                 better["verification_mean"].get<double>(),
+                 better["p_value"].is_null()
+                     ? " (no replicates: its significance is unknown)"
+                     : fmt::format(" (one-sided p = {:.3g}: {})", better["p_value"].get<double>(),
+                                   significant ? "significant" : "within the noise"));
   }
   store.write_file("optimum.json", record.dump(1) + "\n");
   return optimum.point;
@@ -107,7 +131,7 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
 }  // namespace
 
 void analyse_campaign(const config::Config& config, const AnalysisSettings& settings, Plan& plan,
-                      const std::map<int, PointRecord>& records, const CampaignStore& store,
+                      const Records& records, const CampaignStore& store,
                       const RunAddedPoints& run_added) {
   if (settings.objective) refine(config, settings, plan, records, run_added);
   const ResponseFits fits = fit_responses(config, settings, plan, records);

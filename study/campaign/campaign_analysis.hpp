@@ -25,7 +25,7 @@ using RunAddedPoints = std::function<void(int first, int count)>;
 /// answer the campaign's question as posed (a response that cannot be fitted, an infeasible
 /// optimisation setup).
 void analyse_campaign(const config::Config& config, const AnalysisSettings& settings, Plan& plan,
-                      const std::map<int, PointRecord>& records, const CampaignStore& store,
+                      const Records& records, const CampaignStore& store,
                       const RunAddedPoints& run_added);
 
 }  // namespace dmls::campaign

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "campaign/replicates.hpp"
 #include "campaign/responses.hpp"
 
 namespace dmls::campaign {
@@ -14,6 +15,7 @@ namespace fs = std::filesystem;
 config::Config job_config(const config::Config& campaign, const Job& job) {
   config::Config point = campaign;
   for (const auto& [key, value] : job.factors) point.set(key, value);
+  apply_replicate(point, read_replicates(campaign), job.replicate);
   return point;
 }
 
@@ -40,6 +42,7 @@ PointRecord run_job_point(const config::Config& point, const Job& job, const fs:
   const auto start = std::chrono::steady_clock::now();
   PointRecord r;
   r.id = job.id;
+  r.replicate = job.replicate;
   r.bed = job.bed;
   try {
     fs::remove_all(directory);

@@ -14,7 +14,7 @@
 
 namespace dmls::campaign {
 
-/// The campaign's input with the job's factors set.
+/// The campaign's input with the job's factors, and its replicate's seed and scan placement, set.
 config::Config job_config(const config::Config& campaign, const Job& job);
 
 /// The message of a failure; an input error lists its diagnostics.

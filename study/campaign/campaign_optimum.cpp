@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "campaign/better_point.hpp"
+#include "campaign/point_means.hpp"
 #include "campaign/responses.hpp"
 
 namespace dmls::campaign {
@@ -47,41 +49,55 @@ nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
 }
 
+/// The verification's record: every replicate's simulation of the optimum, their mean (with its
+/// 95 % interval when there are two or more) against the prediction of such a mean.
 nlohmann::json verification_json(const AnalysisSettings& settings, const ResponseFits& fits,
-                                 const Eigen::VectorXd& point, int id,
-                                 const std::map<int, PointRecord>& records) {
-  const auto found = records.find(id);
+                                 const Eigen::VectorXd& point, int id, const Records& records) {
   nlohmann::json record = {{"id", id}};
-  if (found == records.end()) {
+  std::vector<const PointRecord*> runs, done;
+  for (const auto& [key, r] : records) {
+    if (key.point != id) continue;
+    runs.push_back(&r);
+    if (r.ok) done.push_back(&r);
+  }
+  if (runs.empty()) {
     record["status"] = "pending";
     return record;
   }
-  const PointRecord& r = found->second;
-  record["status"] = r.ok ? "done" : "failed";
-  if (!r.ok) {
-    record["error"] = r.error;
+  record["status"] = done.empty() ? "failed" : "done";
+  record["replicates"] = done.size();
+  if (done.empty()) {
+    record["error"] = runs.front()->error;
     return record;
   }
+  const auto spread = [&](std::size_t k) {
+    std::vector<double> values;
+    for (const PointRecord* r : done) values.push_back(r->responses[k]);
+    return spread_of(values);
+  };
   nlohmann::json comparison = nlohmann::json::object();
   for (std::size_t k = 0; k < response_specs().size(); ++k) {
     const std::string& name = response_specs()[k].name;
     const ResponseModel* model = fits.find(name);
     if (model == nullptr) continue;
     const optimizer::Prediction p = model->model->predict(point.transpose());
-    const double sd = simulation_sd(p)(0);
-    const double simulated = r.responses[k];
+    const ReplicateSpread simulated = spread(k);
+    const double sd = simulation_sd(p, std::max(simulated.n, 1))(0);
     comparison[name] = {{"predicted", p.mean(0)},
                         {"sd", sd},
-                        {"simulated", number_or_null(simulated)},
-                        {"difference", number_or_null(simulated - p.mean(0))},
-                        {"standardised", number_or_null((simulated - p.mean(0)) / sd)}};
+                        {"simulated", number_or_null(simulated.mean)},
+                        {"simulated_n", simulated.n},
+                        {"simulated_sd", number_or_null(simulated.sd)},
+                        {"simulated_interval_95", number_or_null(half_width_95(simulated))},
+                        {"difference", number_or_null(simulated.mean - p.mean(0))},
+                        {"standardised", number_or_null((simulated.mean - p.mean(0)) / sd)}};
   }
   record["comparison"] = comparison;
   nlohmann::json constraints = nlohmann::json::array();
   for (const ResponseConstraint& c : settings.constraints) {
     const std::size_t k =
         static_cast<std::size_t>(find_response(c.response) - response_specs().data());
-    const double value = r.responses[k];
+    const double value = spread(k).mean;
     const bool satisfied = (!c.min || value >= *c.min) && (!c.max || value <= *c.max);
     constraints.push_back({{"response", c.response},
                            {"simulated", number_or_null(value)},
@@ -154,10 +170,11 @@ Eigen::VectorXd verification_point(const Plan& plan, const optimizer::Optimisati
   return point;
 }
 
-nlohmann::json optimum_json(const AnalysisSettings& settings, const Plan& plan,
+nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings& settings,
+                            const Plan& plan,
                             const ResponseFits& fits, const optimizer::OptimisationResult& optimum,
                             std::optional<int> verification,
-                            const std::map<int, PointRecord>& records) {
+                            const Records& records) {
   nlohmann::json record = optimizer::to_json(optimum);
   record["objective_response"] = {
       {"name", *settings.objective},
@@ -183,6 +200,9 @@ nlohmann::json optimum_json(const AnalysisSettings& settings, const Plan& plan,
   if (verification) {
     record["verification"] = verification_json(settings, fits, verification_point(plan, optimum),
                                                *verification, records);
+    if (const auto better = better_point_run(config, settings, plan, fits, *verification, records)) {
+      record["better_point_run"] = *better;
+    }
   }
   return record;
 }

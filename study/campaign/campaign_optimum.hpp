@@ -43,10 +43,12 @@ optimizer::OptimisationResult find_optimum(const config::Config& config,
 Eigen::VectorXd verification_point(const Plan& plan, const optimizer::OptimisationResult& optimum);
 
 /// optimum.json: the optimum, each fitted response's prediction there, and, when the
-/// verification point (id) has run, the simulated values against the predictions.
-nlohmann::json optimum_json(const AnalysisSettings& settings, const Plan& plan,
+/// verification point (id) has run, the simulated values (the mean of its replicates) against
+/// the predictions, and a point already run that is better than it (better_point.hpp).
+nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings& settings,
+                            const Plan& plan,
                             const ResponseFits& fits, const optimizer::OptimisationResult& optimum,
                             std::optional<int> verification,
-                            const std::map<int, PointRecord>& records);
+                            const Records& records);
 
 }  // namespace dmls::campaign

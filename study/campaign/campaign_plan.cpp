@@ -80,11 +80,16 @@ Eigen::MatrixXd unit_design(const Config& c, const std::vector<Factor>& factors,
 
 }  // namespace
 
-void reject_at(const Config& c, const std::string& key, const std::string& message) {
+config::Diagnostic diagnostic_at(const Config& c, const std::string& key,
+                                 const std::string& message) {
   const config::Setting* s = c.find(key);
   config::Location where{c.source_file(), 0, 0};
   if (s != nullptr && s->origin == config::Origin::file) where = s->where;
-  throw config::InputError(where, key, message);
+  return {where, key, message};
+}
+
+void reject_at(const Config& c, const std::string& key, const std::string& message) {
+  throw config::InputError({diagnostic_at(c, key, message)});
 }
 
 std::vector<Factor> read_factors(const Config& c) {

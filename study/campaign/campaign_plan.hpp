@@ -54,6 +54,10 @@ struct Plan {
 
 std::vector<Factor> read_factors(const config::Config& config);
 
+/// A problem at `key`, located where the file set it (else at the whole file).
+config::Diagnostic diagnostic_at(const config::Config& config, const std::string& key,
+                                 const std::string& message);
+
 /// Throws config::InputError at `key`, located where the file set it (else at the whole file).
 [[noreturn]] void reject_at(const config::Config& config, const std::string& key,
                             const std::string& message);

@@ -14,6 +14,9 @@
 #include <set>
 
 #include "campaign/campaign_analysis.hpp"
+#include "campaign/campaign_jobs.hpp"
+#include "campaign/design_checks.hpp"
+#include "campaign/replicates.hpp"
 #include "campaign/response_models.hpp"
 #include "design/latin_hypercube.hpp"
 #include "design/maximin_latin_hypercube.hpp"
@@ -128,23 +131,29 @@ class Run {
         slice_(options.points ? options.points->ids_within(plan_.design_points())
                               : std::vector<int>{}),
         store_(options.directory, plan_, config, options.restart),
-        analysis_(read_analysis_settings(config, factor_keys(plan_))) {}
+        analysis_(read_analysis_settings(config, factor_keys(plan_))),
+        replicates_(read_replicates(config).count) {}
 
   CampaignOutcome go() {
     records_ = store_.records();
-    const std::vector<int> chosen = chosen_points();
+    const std::vector<RecordKey> chosen = runs_of(chosen_points());
     outcome_.points = static_cast<int>(chosen.size());
-    std::vector<int> pending;
-    for (const int id : chosen) {
-      if (records_.count(id) && records_.at(id).ok) continue;
-      pending.push_back(id);
+    std::vector<RecordKey> pending;
+    for (const RecordKey& key : chosen) {
+      if (records_.count(key) && records_.at(key).ok) continue;
+      pending.push_back(key);
     }
     outcome_.reused = outcome_.points - static_cast<int>(pending.size());
-    spdlog::info("campaign '{}': {} points{}, {} finished before, {} to run", plan_.name,
-                 outcome_.points, options_.points ? " in the slice " + options_.points->text : "",
-                 outcome_.reused, pending.size());
+    spdlog::info("campaign '{}': {} points{}{}, {} finished before, {} to run", plan_.name,
+                 chosen_points().size(),
+                 replicates_ > 1 ? fmt::format(" x {} replicates", replicates_) : "",
+                 options_.points ? " in the slice " + options_.points->text : "", outcome_.reused,
+                 pending.size());
     const bool analyse = analysis_.enabled && !options_.points;
     if (analyse) check_design_size(config_, analysis_, plan_);
+    for (const config::Diagnostic& w : design_warnings(config_, plan_)) {
+      spdlog::warn("{}", w.format("warning"));
+    }
     make_beds(pending);
     run_points(pending);
     if (analyse) {
@@ -152,16 +161,17 @@ class Run {
         store_.record_plan(plan_, config_);
         std::vector<int> added(static_cast<std::size_t>(count));
         std::iota(added.begin(), added.end(), first);
-        outcome_.points += count;
-        make_beds(added);
-        run_points(added);
+        const std::vector<RecordKey> runs = runs_of(added);
+        outcome_.points += static_cast<int>(runs.size());
+        make_beds(runs);
+        run_points(runs);
       });
       store_.write_tables(plan_, config_, records_);
     }
-    for (const int id : chosen_points()) {
-      if (!records_.count(id)) continue;
-      outcome_.done += records_.at(id).ok ? 1 : 0;
-      outcome_.failed += records_.at(id).ok ? 0 : 1;
+    for (const RecordKey& key : runs_of(chosen_points())) {
+      if (!records_.count(key)) continue;
+      outcome_.done += records_.at(key).ok ? 1 : 0;
+      outcome_.failed += records_.at(key).ok ? 0 : 1;
     }
     return outcome_;
   }
@@ -175,21 +185,33 @@ class Run {
     return all;
   }
 
-  Job job(int id) const {
-    Job j{id, {}, bed_fingerprint(point_config(config_, plan_, id - 1))};
+  /// Every replicate of each of `ids`, point by point.
+  std::vector<RecordKey> runs_of(const std::vector<int>& ids) const {
+    std::vector<RecordKey> runs;
+    for (const int id : ids) {
+      for (int replicate = 1; replicate <= replicates_; ++replicate) {
+        runs.push_back({id, replicate});
+      }
+    }
+    return runs;
+  }
+
+  Job job(const RecordKey& key) const {
+    Job j{key.point, {}, {}, key.replicate};
     for (std::size_t k = 0; k < plan_.factors.size(); ++k) {
       j.factors.emplace_back(plan_.factors[k].key,
-                             plan_.values(id - 1, static_cast<Eigen::Index>(k)));
+                             plan_.values(key.point - 1, static_cast<Eigen::Index>(k)));
     }
+    j.bed = bed_fingerprint(job_config(config_, j));
     return j;
   }
 
-  /// The beds the pending points need that the store does not hold, one job per fingerprint.
-  void make_beds(const std::vector<int>& pending) {
+  /// The beds the pending runs need that the store does not hold, one job per fingerprint.
+  void make_beds(const std::vector<RecordKey>& pending) {
     std::vector<Job> missing;
     std::set<std::string> seen;
-    for (const int id : pending) {
-      Job bed = job(id);
+    for (const RecordKey& key : pending) {
+      Job bed = job(key);
       if (store_.has_bed(bed.bed) || !seen.insert(bed.bed).second) continue;
       missing.push_back(std::move(bed));
     }
@@ -197,28 +219,28 @@ class Run {
     outcome_.beds_made += static_cast<int>(missing.size());
   }
 
-  void run_points(const std::vector<int>& pending) {
+  void run_points(const std::vector<RecordKey>& pending) {
     if (pending.empty()) {
       store_.write_tables(plan_, config_, records_);
       return;
     }
     std::vector<Job> jobs;
-    for (const int id : pending) jobs.push_back(job(id));
+    for (const RecordKey& key : pending) jobs.push_back(job(key));
     const auto start = Clock::now();
     std::size_t seen = 0;
     running_.clear();
     const auto finished = [&](std::vector<PointRecord> batch) {
       for (PointRecord& r : batch) {
-        running_.erase(r.id);
+        running_.erase(r.key());
         store_.record(r);
         report_point(r);
-        records_[r.id] = std::move(r);
+        records_[r.key()] = std::move(r);
       }
       seen += batch.size();
       store_.write_tables(plan_, config_, records_);
       show_progress(seen, jobs.size(), start, true);
     };
-    const auto running = [&](const std::map<int, std::string>& stages) {
+    const auto running = [&](const std::map<RecordKey, std::string>& stages) {
       running_ = stages;
       show_progress(seen, jobs.size(), start, false);
     };
@@ -229,9 +251,9 @@ class Run {
   void report_point(const PointRecord& r) {
     if (r.ok) {
       spdlog::log(options_.terminal ? spdlog::level::debug : spdlog::level::info,
-                  "point {} done in {:.1f} s", r.id, r.wall_seconds);
+                  "{} done in {:.1f} s", describe(r.key()), r.wall_seconds);
     } else {
-      spdlog::warn("point {} failed: {}", r.id, r.error);
+      spdlog::warn("{} failed: {}", describe(r.key()), r.error);
     }
   }
 
@@ -241,26 +263,27 @@ class Run {
                      bool finished_now) {
     if (!options_.terminal && !finished_now) return;
     int finished = 0, failed = 0;
-    for (const int id : chosen_points()) {
-      if (!records_.count(id)) continue;
+    for (const RecordKey& key : runs_of(chosen_points())) {
+      if (!records_.count(key)) continue;
       ++finished;
-      failed += records_.at(id).ok ? 0 : 1;
+      failed += records_.at(key).ok ? 0 : 1;
     }
     const double elapsed = seconds_since(start);
     const std::string eta = seen == 0
                                 ? std::string("?")
                                 : fmt::format("{:.0f}", elapsed / static_cast<double>(seen) *
                                                             static_cast<double>(expected - seen));
-    std::string line = fmt::format("points {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s", finished,
-                                   outcome_.points, failed, elapsed, eta);
+    std::string line = fmt::format("{} {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s",
+                                   replicates_ > 1 ? "runs" : "points", finished, outcome_.points,
+                                   failed, elapsed, eta);
     constexpr std::size_t kShown = 4;  // more would not fit a terminal's line
     std::size_t shown = 0;
-    for (const auto& [id, stage] : running_) {
+    for (const auto& [key, stage] : running_) {
       if (shown++ == kShown) {
         line += fmt::format("  | +{} more", running_.size() - kShown);
         break;
       }
-      line += fmt::format("  | point {}: {}", id, stage);
+      line += fmt::format("  | {}: {}", describe(key), stage);
     }
     if (options_.terminal) {
       // \x1b[K clears what a longer previous line left.
@@ -277,8 +300,9 @@ class Run {
   std::vector<int> slice_;
   CampaignStore store_;
   AnalysisSettings analysis_;
-  std::map<int, PointRecord> records_;
-  std::map<int, std::string> running_;  ///< the running points' stages
+  int replicates_ = 1;
+  Records records_;
+  std::map<RecordKey, std::string> running_;  ///< the running simulations' stages
   CampaignOutcome outcome_;
 };
 
@@ -321,21 +345,33 @@ void describe_analysis(const AnalysisSettings& settings) {
   std::cout << '\n';
 }
 
-void describe(const config::Config& config, const RunOptions& options) {
+void describe_plan(const config::Config& config, const RunOptions& options) {
   const Plan plan = plan_for(config, options.directory);
-  std::map<std::string, std::vector<int>> beds;
-  std::cout << fmt::format("campaign '{}': {} design, {} points\n\n  id", plan.name, plan.method,
+  const ReplicateSettings replicates = read_replicates(config);
+  std::set<std::string> beds;
+  std::cout << fmt::format("campaign '{}': {} design, {} points", plan.name, plan.method,
                            plan.values.rows());
+  if (replicates.count > 1) {
+    std::cout << fmt::format(" x {} replicates ({} scan placement)", replicates.count,
+                             replicates.random_placement ? "random" : "fixed");
+  }
+  std::cout << "\n\n  id";
   for (const Factor& f : plan.factors) std::cout << fmt::format("  {:>14}", f.key);
-  std::cout << fmt::format("  {:>14}\n", "bed");
+  std::cout << fmt::format("  {:>14}\n", replicates.count > 1 ? "bed (replicate 1)" : "bed");
   for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
-    const std::string fingerprint = bed_fingerprint(point_config(config, plan, i));
-    beds[fingerprint].push_back(static_cast<int>(i) + 1);
+    std::string first;
+    for (int r = 1; r <= replicates.count; ++r) {
+      config::Config point = point_config(config, plan, i);
+      apply_replicate(point, replicates, r);
+      const std::string fingerprint = bed_fingerprint(point);
+      beds.insert(fingerprint);
+      if (r == 1) first = fingerprint;
+    }
     std::cout << fmt::format("  {:>2}", i + 1);
     for (Eigen::Index j = 0; j < plan.values.cols(); ++j) {
       std::cout << fmt::format("  {:>14.6g}", plan.values(i, j));
     }
-    std::cout << fmt::format("  {:>14}\n", fingerprint.substr(0, 8));
+    std::cout << fmt::format("  {:>14}\n", first.substr(0, 8));
   }
   if (plan.space_filling) {
     const design::SpaceFillingReport& r = *plan.space_filling;
@@ -345,6 +381,9 @@ void describe(const config::Config& config, const RunOptions& options) {
         r.min_distance, r.random_min_distance, r.discrepancy, r.random_discrepancy);
   }
   describe_analysis(read_analysis_settings(config, factor_keys(plan)));
+  for (const config::Diagnostic& w : design_warnings(config, plan)) {
+    std::cout << '\n' << w.format("warning") << '\n';
+  }
   std::cout << fmt::format(
       "\n{} distinct bed(s); estimated cost: about {:.0f} s per bed "
       "(mechanics) and {:.0f} s per point on {} thread(s)\n",
@@ -356,7 +395,7 @@ void describe(const config::Config& config, const RunOptions& options) {
 CampaignOutcome run_campaign(const config::Config& config, const RunOptions& options,
                              PointExecutor& executor) {
   if (options.dry_run) {
-    describe(config, options);
+    describe_plan(config, options);
     return {};
   }
   Run run(config, options, executor);

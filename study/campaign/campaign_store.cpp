@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "campaign/analysis_hdf5.hpp"
+#include "campaign/point_means.hpp"
+#include "campaign/replicates.hpp"
 #include "campaign/response_selection.hpp"
 #include "campaign/responses.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
@@ -31,6 +33,11 @@ void write_atomically(const fs::path& file, const std::string& text) {
       throw std::runtime_error(fmt::format("{}: cannot write the file", temporary.string()));
   }
   fs::rename(temporary, file);
+}
+
+/// The name of a record's directory under points/: 000001, or 000001-r2 for replicate 2.
+std::string record_name(const RecordKey& key) {
+  return fmt::format("{:06d}", key.point) + replicate_suffix(key.replicate);
 }
 
 json read_json(const fs::path& file) {
@@ -132,7 +139,7 @@ std::vector<std::vector<double>> read_csv_columns(const fs::path& file,
 
 CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config::Config& config,
                              bool restart)
-    : directory_(std::move(directory)) {
+    : directory_(std::move(directory)), replicates_(read_replicates(config).count) {
   const fs::path file = directory_ / "manifest.json";
   const json wanted = manifest(plan, config);
   if (fs::exists(file) && !restart) {
@@ -146,7 +153,7 @@ CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config:
   } else if (fs::exists(directory_) && restart) {
     for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
     for (const char* name :
-         {"results.csv", "design.csv", "campaign.h5", "manifest.json", "surrogate.json",
+         {"results.csv", "design.csv", "points.csv", "campaign.h5", "manifest.json", "surrogate.json",
           "optimum.json", "sensitivity.csv", "main_effects.csv"}) {
       fs::remove(directory_ / name);
     }
@@ -177,8 +184,13 @@ void CampaignStore::remove_file(const std::string& name) const {
   fs::remove(directory_ / name);
 }
 
-fs::path CampaignStore::point_directory(int id) const {
-  return directory_ / "points" / fmt::format("{:06d}", id);
+fs::path CampaignStore::point_directory(const RecordKey& key) const {
+  return directory_ / "points" / record_name(key);
+}
+
+std::string describe(const RecordKey& key) {
+  return key.replicate <= 1 ? fmt::format("point {}", key.point)
+                            : fmt::format("point {} replicate {}", key.point, key.replicate);
 }
 
 fs::path CampaignStore::bed_directory(const std::string& fingerprint) const {
@@ -189,26 +201,27 @@ fs::path bed_directory_in(const fs::path& store, const std::string& fingerprint)
   return store / "beds" / fingerprint;
 }
 
-std::map<int, PointRecord> CampaignStore::records() const {
-  std::map<int, PointRecord> found;
+Records CampaignStore::records() const {
+  Records found;
   for (const auto& entry : fs::directory_iterator(directory_ / "points")) {
     const fs::path file = entry.path() / "result.json";
     if (!fs::exists(file)) continue;
     const PointRecord r = record_from_json(read_json(file));
-    found[r.id] = r;
+    if (r.replicate <= replicates_) found[r.key()] = r;
   }
   return found;
 }
 
 void CampaignStore::record(const PointRecord& r) const {
-  fs::create_directories(point_directory(r.id));
-  write_atomically(point_directory(r.id) / "result.json", record_json(r).dump(1) + "\n");
+  fs::create_directories(point_directory(r.key()));
+  write_atomically(point_directory(r.key()) / "result.json", record_json(r).dump(1) + "\n");
 }
 
 json record_json(const PointRecord& r) {
   json responses = json::array();
   for (const double v : r.responses) responses.push_back(std::isfinite(v) ? json(v) : json());
   return {{"id", r.id},
+          {"replicate", r.replicate},
           {"status", r.ok ? "done" : "failed"},
           {"responses", responses},
           {"error", r.error},
@@ -219,6 +232,7 @@ json record_json(const PointRecord& r) {
 PointRecord record_from_json(const json& j) {
   PointRecord r;
   r.id = j.at("id");
+  r.replicate = j.value("replicate", 1);
   r.ok = j.at("status") == "done";
   for (const auto& v : j.at("responses")) {
     r.responses.push_back(v.is_null() ? NAN : v.get<double>());
@@ -262,48 +276,112 @@ void save_bed_files(const fs::path& dir, const simulation::BedStart& bed) {
 
 namespace {
 
-/// "pass", or "miss: " and the limits missed; empty for points that have not finished.
-std::string threshold_verdict(const ResponseSelection& selection, bool finished,
-                              std::map<int, PointRecord>::const_iterator record) {
-  if (!finished) return "";
-  const std::string misses = selection.misses(record->second.responses);
+/// "pass", or "miss: " and the limits missed; empty for records not finished.
+std::string threshold_verdict(const ResponseSelection& selection, const PointRecord* record) {
+  if (record == nullptr || !record->ok) return "";
+  const std::string misses = selection.misses(record->responses);
   return misses.empty() ? "pass" : "miss: " + misses;
 }
 
-reports::CsvTable design_table(const Plan& plan, const config::Config& config, bool results,
-                               const std::map<int, PointRecord>& records) {
-  const ResponseSelection selection = ResponseSelection::from_config(config);
-  // The results repeat the derived columns among the responses, so they are listed once there.
+const PointRecord* find_record(const Records& records, const RecordKey& key) {
+  const auto found = records.find(key);
+  return found == records.end() ? nullptr : &found->second;
+}
+
+/// The first columns of every table: id, the replicate (when `replicate` is set), kind and the
+/// factors of the point in row `row`.
+std::vector<reports::CsvCell> point_cells(const Plan& plan, Eigen::Index row,
+                                          std::optional<int> replicate = std::nullopt) {
+  std::vector<reports::CsvCell> cells;
+  cells.emplace_back(static_cast<long long>(row + 1));
+  if (replicate) cells.emplace_back(static_cast<long long>(*replicate));
+  cells.emplace_back(to_string(plan.origins[static_cast<std::size_t>(row)].kind));
+  for (Eigen::Index j = 0; j < plan.values.cols(); ++j) cells.emplace_back(plan.values(row, j));
+  return cells;
+}
+
+std::vector<std::string> point_header(const Plan& plan) {
   std::vector<std::string> header{"id", "kind"};
   for (const Factor& f : plan.factors) header.push_back(f.key);
-  if (!results) {
-    for (const auto& [name, value] : derived_columns(config)) header.push_back(name);
-  } else {
-    header.push_back("status");
-    for (const std::size_t k : selection.kept()) header.push_back(response_specs()[k].name);
-    if (selection.has_thresholds()) header.push_back("thresholds");
-    header.push_back("error");
-  }
+  return header;
+}
+
+/// design.csv: one row per point, with the derived columns.
+reports::CsvTable design_table(const Plan& plan, const config::Config& config) {
+  std::vector<std::string> header = point_header(plan);
+  for (const auto& [name, value] : derived_columns(config)) header.push_back(name);
   reports::CsvTable table(header);
   for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
-    const int id = static_cast<int>(i) + 1;
-    std::vector<reports::CsvCell> row{static_cast<long long>(id),
-                                      to_string(plan.origins[static_cast<std::size_t>(i)].kind)};
-    for (Eigen::Index j = 0; j < plan.values.cols(); ++j) row.push_back(plan.values(i, j));
-    if (!results) {
-      for (const auto& [name, value] : derived_columns(point_config(config, plan, i))) {
-        row.push_back(value);
-      }
-    } else {
-      const auto found = records.find(id);
-      row.push_back(found == records.end() ? "pending" : found->second.ok ? "done" : "failed");
-      const bool finished = found != records.end() && found->second.ok;
+    std::vector<reports::CsvCell> row = point_cells(plan, i);
+    for (const auto& [name, value] : derived_columns(point_config(config, plan, i))) {
+      row.emplace_back(value);
+    }
+    table.add_row(std::move(row));
+  }
+  return table;
+}
+
+/// results.csv: one row per simulation (point and replicate; the replicate column only when the
+/// campaign has replicates), pending ones included.
+reports::CsvTable results_table(const Plan& plan, const config::Config& config,
+                                const Records& records) {
+  const ResponseSelection selection = ResponseSelection::from_config(config);
+  const int replicates = read_replicates(config).count;
+  // The results repeat the derived columns among the responses, so they are listed once there.
+  std::vector<std::string> header = point_header(plan);
+  if (replicates > 1) header.insert(header.begin() + 1, "replicate");
+  header.push_back("status");
+  for (const std::size_t k : selection.kept()) header.push_back(response_specs()[k].name);
+  if (selection.has_thresholds()) header.push_back("thresholds");
+  header.push_back("error");
+  reports::CsvTable table(header);
+  for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
+    for (int replicate = 1; replicate <= replicates; ++replicate) {
+      std::vector<reports::CsvCell> row =
+          point_cells(plan, i, replicates > 1 ? std::optional<int>(replicate) : std::nullopt);
+      const PointRecord* found =
+          find_record(records, {static_cast<int>(i) + 1, replicate});
+      row.push_back(found == nullptr ? "pending" : found->ok ? "done" : "failed");
       for (const std::size_t k : selection.kept()) {
-        const bool has = found != records.end() && k < found->second.responses.size();
-        row.push_back(has ? found->second.responses[k] : NAN);
+        const bool has = found != nullptr && k < found->responses.size();
+        row.push_back(has ? found->responses[k] : NAN);
       }
-      if (selection.has_thresholds()) row.push_back(threshold_verdict(selection, finished, found));
-      row.push_back(found == records.end() ? std::string() : found->second.error);
+      if (selection.has_thresholds()) row.push_back(threshold_verdict(selection, found));
+      row.push_back(found == nullptr ? std::string() : found->error);
+      table.add_row(std::move(row));
+    }
+  }
+  return table;
+}
+
+/// points.csv: one row per point, the count of its successful replicates and, for every kept
+/// response, the mean, sample standard deviation and standard error over them.
+reports::CsvTable point_means_table(const Plan& plan, const config::Config& config,
+                                    const Records& records) {
+  const ResponseSelection selection = ResponseSelection::from_config(config);
+  std::vector<std::string> header = point_header(plan);
+  header.push_back("n");
+  for (const std::size_t k : selection.kept()) {
+    for (const char* statistic : {"mean", "sd", "se"}) {
+      header.push_back(response_specs()[k].name + "_" + statistic);
+    }
+  }
+  reports::CsvTable table(header);
+  std::vector<std::map<int, std::vector<double>>> values;
+  for (const std::size_t k : selection.kept()) values.push_back(values_by_point(records, k));
+  for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
+    const int id = static_cast<int>(i) + 1;
+    std::vector<reports::CsvCell> row = point_cells(plan, i);
+    long long successful = 0;
+    for (const auto& [key, record] : records) successful += key.point == id && record.ok ? 1 : 0;
+    row.push_back(successful);
+    for (const auto& by_point : values) {
+      const auto found = by_point.find(id);
+      const ReplicateSpread spread =
+          spread_of(found == by_point.end() ? std::vector<double>{} : found->second);
+      row.emplace_back(spread.mean);
+      row.emplace_back(spread.sd);
+      row.emplace_back(spread.se);
     }
     table.add_row(std::move(row));
   }
@@ -340,9 +418,10 @@ void write_point_hdf5(store::Hdf5Writer& h5, const fs::path& point_dir, const st
 }  // namespace
 
 void CampaignStore::write_tables(const Plan& plan, const config::Config& config,
-                                 const std::map<int, PointRecord>& records) const {
-  design_table(plan, config, false, records).write(directory_ / "design.csv");
-  design_table(plan, config, true, records).write(directory_ / "results.csv");
+                                 const Records& records) const {
+  design_table(plan, config).write(directory_ / "design.csv");
+  results_table(plan, config, records).write(directory_ / "results.csv");
+  point_means_table(plan, config, records).write(directory_ / "points.csv");
   const fs::path temporary = directory_ / "campaign.h5.tmp";
   {
     store::Hdf5Writer h5(temporary, store::Hdf5Writer::Mode::create);
@@ -379,8 +458,8 @@ void CampaignStore::write_tables(const Plan& plan, const config::Config& config,
     h5.write("/design/kind", kinds);
     h5.group("/points");
     const ResponseSelection selection = ResponseSelection::from_config(config);
-    for (const auto& [id, r] : records) {
-      write_point_hdf5(h5, point_directory(id), fmt::format("/points/{:06d}", id), r, selection);
+    for (const auto& [key, r] : records) {
+      write_point_hdf5(h5, point_directory(key), "/points/" + record_name(key), r, selection);
     }
     h5.group("/beds");
     for (const auto& entry : fs::directory_iterator(directory_ / "beds")) {

@@ -5,9 +5,13 @@
 //                        and the points added to it (refinement, verification)
 //   campaign.toml        a copy of the campaign file as run
 //   design.csv           one row per point: id, kind, factors, derived columns
-//   results.csv          design.csv plus status, responses and the error of failed points
+//   results.csv          one row per simulation (point and replicate): status, responses and the
+//                        error of failed ones
 //   campaign.h5          all of it for h5py/h5dump, plus every point's time series (docs/store.md)
-//   points/000001/       each point's simulation output; result.json marks it finished
+//   points.csv           one row per point: the mean, sd, standard error and count of its
+//                        replicates' responses
+//   points/000001/       each point's simulation output (replicate 2: 000001-r2, ...);
+//                        result.json marks it finished
 //   beds/<fingerprint>/  each distinct powder bed: bed.h5 (a snapshot) and position.json
 //   campaign.log         the log of every run of the campaign
 //   surrogate.json, optimum.json, sensitivity.csv, main_effects.csv: the analysis
@@ -31,14 +35,31 @@
 
 namespace dmls::campaign {
 
+/// Which simulation a record holds: a point of the plan (its 1-based id) on one of its replicate
+/// beds (1-based; campaign.replicates, replicates.hpp).
+struct RecordKey {
+  int point = 0;
+  int replicate = 1;
+  auto operator<=>(const RecordKey&) const = default;
+};
+
+/// "point 3", or "point 3 replicate 2" when there are replicates: how logs name a record.
+std::string describe(const RecordKey& key);
+
 struct PointRecord {
-  int id = 0;  ///< 1-based row of the design
+  int id = 0;         ///< 1-based row of the design
+  int replicate = 1;  ///< 1-based replicate bed
   bool ok = false;
   std::vector<double> responses;  ///< in response_specs() order (NaN when failed)
   std::string error;
   std::string bed;  ///< bed fingerprint
   double wall_seconds = 0.0;
+
+  RecordKey key() const { return {id, replicate}; }
 };
+
+/// The finished records of a campaign, by point and replicate.
+using Records = std::map<RecordKey, PointRecord>;
 
 /// A point's record as result.json holds it (non-finite responses as null), and back.
 nlohmann::json record_json(const PointRecord& point);
@@ -59,15 +80,17 @@ class CampaignStore {
                 bool restart);
 
   const std::filesystem::path& directory() const { return directory_; }
-  std::filesystem::path point_directory(int id) const;
+  /// points/000001 for replicate 1 of point 1, points/000001-r2 for its replicate 2.
+  std::filesystem::path point_directory(const RecordKey& key) const;
   std::filesystem::path bed_directory(const std::string& fingerprint) const;
 
   /// Rewrites manifest.json for the plan: its design and the points added to it since, so that a
   /// resumed run re-uses the added points instead of proposing others.
   void record_plan(const Plan& plan, const config::Config& config) const;
 
-  /// The records of finished (done or failed) points, by id.
-  std::map<int, PointRecord> records() const;
+  /// The records of finished (done or failed) simulations, of the replicates the campaign file
+  /// asks for (records of further replicates, from a run that asked for more, stay on disk).
+  Records records() const;
   /// Writes one point's record atomically.
   void record(const PointRecord& point) const;
 
@@ -85,10 +108,11 @@ class CampaignStore {
   /// outputs present in the store (surrogate.json, optimum.json, sensitivity.csv,
   /// main_effects.csv) into campaign.h5.
   void write_tables(const Plan& plan, const config::Config& config,
-                    const std::map<int, PointRecord>& records) const;
+                    const Records& records) const;
 
  private:
   std::filesystem::path directory_;
+  int replicates_ = 1;
 };
 
 /// The directory of a bed in the store in `store`: beds/<fingerprint>.

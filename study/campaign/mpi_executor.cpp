@@ -47,6 +47,7 @@ void write_files(const fs::path& directory, const json& files, const std::string
 PointRecord failed_record(const Job& job, const std::string& error) {
   PointRecord r;
   r.id = job.id;
+  r.replicate = job.replicate;
   r.bed = job.bed;
   r.error = error;
   r.responses.assign(response_specs().size(), NAN);
@@ -108,10 +109,10 @@ void MpiExecutor::run_points(const CampaignStore& store, const std::vector<Job>&
           return;
         }
         for (const json& line : result.at("log")) {
-          spdlog::debug("point {}: {}", job.id, line.get<std::string>());
+          spdlog::debug("{}: {}", describe(job.key()), line.get<std::string>());
         }
-        fs::remove_all(store.point_directory(job.id));
-        write_files(store.point_directory(job.id), files);
+        fs::remove_all(store.point_directory(job.key()));
+        write_files(store.point_directory(job.key()), files);
         finished({record_from_json(result.at("record"))});
       },
       running);
@@ -125,6 +126,7 @@ void MpiExecutor::dispatch(const std::string& kind, std::deque<Attempt>& queue) 
     ++attempt.tries;
     mpi::send({{"kind", kind},
                {"id", attempt.job.id},
+               {"replicate", attempt.job.replicate},
                {"factors", attempt.job.factors},
                {"bed", attempt.job.bed}},
               rank, mpi::kJob);
@@ -137,7 +139,7 @@ void MpiExecutor::lost(const std::string& kind, const Attempt& attempt, int rank
                        const std::string& reason, std::deque<Attempt>& queue,
                        const ResultHandler& handle) {
   const std::string what =
-      kind == "bed" ? "bed " + attempt.job.bed : fmt::format("point {}", attempt.job.id);
+      kind == "bed" ? "bed " + attempt.job.bed : describe(attempt.job.key());
   if (attempt.tries < kMaximumTries) {
     spdlog::warn("{} on rank {}: {}; re-queued", what, rank, reason);
     queue.push_back(attempt);
@@ -182,10 +184,10 @@ void MpiExecutor::tell_running(const PointsRunning& running) {
   const auto now = std::chrono::steady_clock::now();
   if (!running || now - told_running_ < std::chrono::seconds(1)) return;
   told_running_ = now;
-  std::map<int, std::string> jobs;
+  std::map<RecordKey, std::string> jobs;
   for (const auto& [rank, attempt] : running_) {
     const auto activity = activity_.find(rank);
-    jobs[attempt.job.id] = activity == activity_.end() ? "starting" : activity->second;
+    jobs[attempt.job.key()] = activity == activity_.end() ? "starting" : activity->second;
   }
   running(jobs);
 }

@@ -48,7 +48,7 @@ void serve_campaign_jobs(const config::Config& campaign, const fs::path& store_d
   for (mpi::Message message = mpi::receive(0); message.tag == mpi::kJob;
        message = mpi::receive(0)) {
     const json& body = message.body;
-    const Job job{body.at("id"), body.at("factors"), body.at("bed")};
+    const Job job{body.at("id"), body.at("factors"), body.at("bed"), body.at("replicate")};
     const std::string kind = body.at("kind");
     const WhileWaiting heartbeat{kHeartbeatInterval, [](const std::string& activity) {
                                    mpi::send({{"activity", activity}}, 0, mpi::kHeartbeat);

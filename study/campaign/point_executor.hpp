@@ -22,6 +22,9 @@ struct Job {
   int id = 0;  ///< the point's id (for a bed: the point whose input makes it)
   std::vector<std::pair<std::string, double>> factors;  ///< key and value of each factor
   std::string bed;                                      ///< the bed fingerprint
+  int replicate = 1;  ///< which of the point's replicate beds (replicates.hpp)
+
+  RecordKey key() const { return {id, replicate}; }
 };
 
 /// Called with points that finished (done or failed) since the last call, on the thread that
@@ -29,9 +32,9 @@ struct Job {
 using PointsFinished = std::function<void(std::vector<PointRecord>)>;
 
 /// Called about once a second while points run, on the thread that called run_points, with
-/// what each running point is doing (point id -> its stage, e.g. "laser, layer 1"), for the
-/// progress display.
-using PointsRunning = std::function<void(const std::map<int, std::string>&)>;
+/// what each running simulation is doing (its point and replicate -> its stage, e.g. "laser,
+/// layer 1"), for the progress display.
+using PointsRunning = std::function<void(const std::map<RecordKey, std::string>&)>;
 
 /// Runs beds and points for the runner. A class running simulations somewhere derives from it.
 class PointExecutor {

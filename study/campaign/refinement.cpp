@@ -2,26 +2,31 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <set>
 #include <vector>
 
 #include "optimizer/model_selection.hpp"
 
 namespace dmls::campaign {
 
-Eigen::MatrixXd failed_points(const Plan& plan, const std::map<int, PointRecord>& records,
-                              std::size_t response) {
-  std::vector<Eigen::Index> rows;
-  for (const auto& [id, record] : records) {
-    const auto row = static_cast<Eigen::Index>(id - 1);
-    if (row >= plan.values.rows()) continue;
+Eigen::MatrixXd failed_points(const Plan& plan, const Records& records, std::size_t response) {
+  std::set<int> tried, valued;
+  for (const auto& [key, record] : records) {
+    if (key.point - 1 >= plan.values.rows()) continue;
+    tried.insert(key.point);
     const bool has_value = record.ok && response < record.responses.size() &&
                            std::isfinite(record.responses[response]);
-    if (!has_value) rows.push_back(row);
+    if (has_value) valued.insert(key.point);
   }
-  Eigen::MatrixXd points(static_cast<Eigen::Index>(rows.size()), plan.values.cols());
+  std::vector<int> failed;
+  std::set_difference(tried.begin(), tried.end(), valued.begin(), valued.end(),
+                      std::back_inserter(failed));
+  Eigen::MatrixXd points(static_cast<Eigen::Index>(failed.size()), plan.values.cols());
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    points.row(i) = plan.values.row(rows[static_cast<std::size_t>(i)]);
+    points.row(i) = plan.values.row(failed[static_cast<std::size_t>(i)] - 1);
   }
   return points;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "campaign/point_means.hpp"
 #include "campaign/responses.hpp"
 #include "optimizer/polynomial_basis.hpp"
 
@@ -93,42 +94,50 @@ void check_design_size(const config::Config& config, const AnalysisSettings& set
                         settings.model, factors, needed, plan.design_points()));
 }
 
-optimizer::TrainingData response_data(const Plan& plan, const std::map<int, PointRecord>& records,
+optimizer::TrainingData response_data(const Plan& plan, const Records& records,
                                       std::size_t response) {
   std::vector<Eigen::Index> rows;
-  for (const auto& [id, record] : records) {
+  std::vector<ReplicateSpread> spreads;
+  for (const auto& [id, values] : values_by_point(records, response)) {
     const auto row = static_cast<Eigen::Index>(id - 1);
-    if (row >= plan.values.rows() || !record.ok) continue;
+    if (row >= plan.values.rows()) continue;
     if (plan.origins[static_cast<std::size_t>(row)].kind == PointKind::verification) continue;
-    if (response >= record.responses.size() || !std::isfinite(record.responses[response])) continue;
     rows.push_back(row);
+    spreads.push_back(spread_of(values));
   }
   if (rows.empty()) {
     throw std::invalid_argument("no successful point has a value of this response");
   }
   Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), plan.values.cols());
   Eigen::VectorXd y(x.rows());
+  Eigen::VectorXd counts(x.rows());
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    const Eigen::Index row = rows[static_cast<std::size_t>(i)];
-    x.row(i) = plan.values.row(row);
-    y(i) = records.at(static_cast<int>(row) + 1).responses[response];
+    x.row(i) = plan.values.row(rows[static_cast<std::size_t>(i)]);
+    y(i) = spreads[static_cast<std::size_t>(i)].mean;
+    counts(i) = spreads[static_cast<std::size_t>(i)].n;
   }
-  return optimizer::TrainingData(factor_space(plan), std::move(x), std::move(y));
+  const std::optional<Eigen::VectorXd> noise = noise_of_means(spreads);
+  if (!noise) return optimizer::TrainingData(factor_space(plan), std::move(x), std::move(y));
+  return optimizer::TrainingData(factor_space(plan), std::move(x), std::move(y), *noise,
+                                 std::move(counts));
 }
 
 ResponseFits fit_responses(const config::Config& config, const AnalysisSettings& settings,
-                           const Plan& plan, const std::map<int, PointRecord>& records) {
+                           const Plan& plan, const Records& records) {
   ResponseFits fits;
-  for (const auto& [id, record] : records) {
+  for (const auto& [key, record] : records) {
     const bool verification =
-        plan.origins[static_cast<std::size_t>(id - 1)].kind == PointKind::verification;
-    if (!record.ok) fits.failed.push_back(id);
-    if (record.ok && !verification) fits.used.push_back(id);
+        plan.origins[static_cast<std::size_t>(key.point - 1)].kind == PointKind::verification;
+    const auto add = [](std::vector<int>& ids, int id) {
+      if (ids.empty() || ids.back() != id) ids.push_back(id);
+    };
+    if (!record.ok) add(fits.failed, key.point);
+    if (record.ok && !verification) add(fits.used, key.point);
   }
   if (fits.used.empty()) {
     throw std::runtime_error(fmt::format(
-        "all {} points failed, so no surrogate can be fitted; the error column of results.csv "
-        "says why (fix the inputs, or narrow the factors' bounds)",
+        "all {} simulations failed, so no surrogate can be fitted; the error column of "
+        "results.csv says why (fix the inputs, or narrow the factors' bounds)",
         records.size()));
   }
   const std::vector<std::string> required = required_responses(settings, plan, config);
@@ -164,8 +173,8 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
   return fits;
 }
 
-Eigen::VectorXd simulation_sd(const optimizer::Prediction& prediction) {
-  return (prediction.sd.array().square() + prediction.noise_variance).sqrt();
+Eigen::VectorXd simulation_sd(const optimizer::Prediction& prediction, int replicates) {
+  return (prediction.sd.array().square() + prediction.noise_variance / replicates).sqrt();
 }
 
 nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {

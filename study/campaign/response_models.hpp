@@ -52,15 +52,18 @@ void check_design_size(const config::Config& config, const AnalysisSettings& set
 /// config::InputError (at surrogate.model or the key naming the response) when a required response
 /// cannot be fitted, std::runtime_error when no point succeeded.
 ResponseFits fit_responses(const config::Config& config, const AnalysisSettings& settings,
-                           const Plan& plan, const std::map<int, PointRecord>& records);
+                           const Plan& plan, const Records& records);
 
-/// The training data of one response: finished, successful design and refinement points.
-optimizer::TrainingData response_data(const Plan& plan, const std::map<int, PointRecord>& records,
+/// The training data of one response: the mean over the successful replicates of every design
+/// and refinement point that has one and, when some point has two or more replicates, the
+/// variance of each mean (noise_of_means), so that kriging sees the noise (stochastic kriging).
+optimizer::TrainingData response_data(const Plan& plan, const Records& records,
                                       std::size_t response);
 
-/// sqrt(sd² + noise variance) at each point: the uncertainty of a new simulation around the
-/// prediction, which is what a simulated value is compared against.
-Eigen::VectorXd simulation_sd(const optimizer::Prediction& prediction);
+/// sqrt(sd² + noise variance / replicates) at each point: the uncertainty around the prediction
+/// of the mean of `replicates` new simulations, which is what a simulated mean is compared
+/// against.
+Eigen::VectorXd simulation_sd(const optimizer::Prediction& prediction, int replicates = 1);
 
 /// surrogate.json: the factors with their units, and each response's model record.
 nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits);

@@ -21,6 +21,7 @@ struct RegionHistory {
   double sintered = kNaN;
   double molten = kNaN;
   double time_above = kNaN;
+  double in_window = kNaN;  ///< of the surface: peak temperature in [T_s, liquidus)
 };
 
 /// Thermal history of the scanned region's particles at the end of the run.
@@ -30,7 +31,8 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
   const double threshold = std::isnan(r.spec.thermal.sintering_temperature)
                                ? m.solidus
                                : r.spec.thermal.sintering_temperature;
-  std::size_t count = 0, sintered = 0, molten = 0;
+  const std::vector<bool> surface = simulation::surface_particles(p);
+  std::size_t count = 0, sintered = 0, molten = 0, on_surface = 0, in_window = 0;
   double time = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!simulation::in_region(p.position[i], laser.scan.area)) continue;
@@ -38,10 +40,15 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
     sintered += p.peak_temperature[i] >= threshold ? 1 : 0;
     molten += (p.thermal_state[i] & engine::thermal_state::kMolten) ? 1 : 0;
     time += p.time_sintering[i];
+    if (!surface[i]) continue;
+    ++on_surface;
+    in_window += p.peak_temperature[i] >= threshold && p.peak_temperature[i] < m.liquidus ? 1 : 0;
   }
   if (count == 0) return {};
   const double n = static_cast<double>(count);
-  return {static_cast<double>(sintered) / n, static_cast<double>(molten) / n, time / n};
+  return {static_cast<double>(sintered) / n, static_cast<double>(molten) / n, time / n,
+          on_surface == 0 ? kNaN
+                          : static_cast<double>(in_window) / static_cast<double>(on_surface)};
 }
 
 }  // namespace
@@ -65,6 +72,10 @@ const std::vector<ResponseSpec>& response_specs() {
       {"energy_density", "J/m^3", "volumetric energy density P / (v h t)"},
       {"build_rate", "m^2/s", "area scanned per second, v h"},
       {"wall_time", "s", "elapsed time of the point's simulation"},
+      // Last, so that the records of stores written before it keep their positions.
+      {"sintering_window_fraction", "1",
+       "fraction of the scanned surface's particles whose peak temperature lies in the sintering "
+       "window [sintering temperature, liquidus)"},
   };
   return specs;
 }
@@ -105,7 +116,8 @@ std::vector<double> compute_responses(const simulation::SimulationResult& r) {
                                  r.spec.bed.layer_thickness)
                 : kNaN,
           laser ? laser->scan.speed * laser->scan.hatch : kNaN,
-          r.wall_seconds};
+          r.wall_seconds,
+          history.in_window};
 }
 
 }  // namespace dmls::campaign

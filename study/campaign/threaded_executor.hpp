@@ -1,10 +1,11 @@
 #pragma once
 // Runs a campaign's simulations in this process: the executor of a run without mpirun.
 //
-// A bed (the mechanics of deposit and recoat, the expensive part) runs alone with every thread;
-// then the points (thermal stages on a copy of their bed, seconds each) run concurrently, as many
-// at a time as there are threads, each with its share of the threads for its own loops, so the
-// cores are never oversubscribed. Beds made or loaded once stay in memory for the points.
+// Beds (the mechanics of deposit and recoat, the expensive part; several when the campaign has
+// replicates) and then the points (thermal stages on a copy of their bed, seconds each) run
+// concurrently, as many at a time as there are threads and jobs, each with its share of the
+// threads for its own loops, so the cores are never oversubscribed: one bed gets every thread,
+// two beds on two threads one each. Beds made or loaded once stay in memory for the points.
 
 #include <map>
 #include <string>

@@ -19,6 +19,7 @@
 
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_runner.hpp"
+#include "campaign/design_checks.hpp"
 #include "campaign/mpi_launch.hpp"
 #include "campaign/prediction.hpp"
 #include "campaign/slurm_script.hpp"
@@ -122,6 +123,19 @@ int check_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
   std::cout << config::format_resolved(*config);
+  if (config->is_campaign()) {
+    try {
+      for (const config::Diagnostic& w :
+           campaign::design_warnings(*config, campaign::make_plan(*config))) {
+        std::cout << '\n' << w.format("warning") << '\n';
+      }
+    } catch (const config::InputError& rejected) {
+      for (const config::Diagnostic& problem : rejected.diagnostics()) {
+        std::cerr << problem.format() << '\n';
+      }
+      return kBadInput;
+    }
+  }
   std::cout << fmt::format("\n{}: valid {} input\n", args.input,
                            config->is_campaign() ? "campaign" : "simulation");
   return kSuccess;
@@ -193,7 +207,7 @@ int run_and_report(const config::Config& config, const campaign::RunOptions& opt
     const campaign::CampaignOutcome outcome = campaign::run_campaign(config, options, executor);
     if (options.dry_run) return kSuccess;
     spdlog::info(
-        "campaign done: {} of {} points finished, {} failed ({} from earlier runs, {} "
+        "campaign done: {} of {} simulations finished, {} failed ({} from earlier runs, {} "
         "bed(s) made); results in {}",
         outcome.done, outcome.points, outcome.failed, outcome.reused, outcome.beds_made,
         (options.directory / "results.csv").string());

@@ -93,6 +93,15 @@ class Rules {
            fmt::format("a margin of {:.6g} m leaves no scan area on a {:.6g} x {:.6g} m bed",
                        margin, length, width));
     }
+    for (const auto& [shift, side] :
+         {std::pair{"laser.shift_x", "bed.length"}, std::pair{"laser.shift_y", "bed.width"}}) {
+      if (std::abs(config_.real(shift)) > margin) {
+        fail(shift, "laser.margin",
+             fmt::format("a shift of {:.6g} m moves the scan rectangle past the margin ({:.6g} "
+                         "m) off the bed's {}",
+                         config_.real(shift), margin, side));
+      }
+    }
     require_below("bed.layer_thickness", "bed.height");
     const double layers = static_cast<double>(config_.integer("bed.layers"));
     if (layers * config_.real("bed.layer_thickness") > config_.real("bed.height") * (1 + 1e-12)) {

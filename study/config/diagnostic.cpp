@@ -7,12 +7,12 @@
 
 namespace dmls::config {
 
-std::string Diagnostic::format() const {
+std::string Diagnostic::format(const char* severity) const {
   std::string place = where.file;
   if (where.line > 0) place += fmt::format(":{}", where.line);
   if (where.line > 0 && where.column > 0) place += fmt::format(":{}", where.column);
-  if (key.empty()) return fmt::format("{}: error: {}", place, message);
-  return fmt::format("{}: error: {}: {}", place, key, message);
+  if (key.empty()) return fmt::format("{}: {}: {}", place, severity, message);
+  return fmt::format("{}: {}: {}: {}", place, severity, key, message);
 }
 
 namespace {

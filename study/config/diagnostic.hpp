@@ -20,8 +20,9 @@ struct Diagnostic {
   std::string key;  ///< dotted name as written, may be empty
   std::string message;
 
-  /// "case.toml:12:3: error: laser.pwer: unknown key; did you mean laser.power?"
-  std::string format() const;
+  /// "case.toml:12:3: error: laser.pwer: unknown key; did you mean laser.power?" (or
+  /// "warning:" for an input that is accepted but likely not what was meant).
+  std::string format(const char* severity = "error") const;
 };
 
 /// Thrown when an input is rejected; carries every problem found, in file order.

@@ -306,6 +306,16 @@ std::vector<KeySpec> laser_keys() {
           .range(-360 * kDegree, 360 * kDegree)
           .fallback(67 * kDegree)
           .doc("rotation of the hatch angle from one layer to the next"),
+      key("laser.shift_x")
+          .quantity("m")
+          .range(-1.0, 1.0)
+          .fallback(0.0)
+          .doc("translation of the scan rectangle along x (a campaign's replicates draw it)"),
+      key("laser.shift_y")
+          .quantity("m")
+          .range(-1.0, 1.0)
+          .fallback(0.0)
+          .doc("translation of the scan rectangle along y (a campaign's replicates draw it)"),
       key("laser.margin")
           .quantity("m")
           .non_negative()
@@ -453,6 +463,17 @@ std::vector<KeySpec> campaign_keys() {
           .non_negative()
           .fallback(std::int64_t{1})
           .doc("seed of every random choice (design, powder)"),
+      key("campaign.replicates")
+          .integer()
+          .range(1, 1000)
+          .fallback(std::int64_t{1})
+          .doc("beds poured per bed configuration, each with its own seed; replicate r of every "
+               "point runs on bed r, and the surrogates see each point's mean and its noise"),
+      key("campaign.scan_placement")
+          .choice({"auto", "random", "fixed"})
+          .fallback(std::string("auto"))
+          .doc("where each replicate's scan lies on its bed: random shifts the scan rectangle "
+               "by up to half a hatch in x and y per replicate; auto: random when replicates > 1"),
       key("campaign.responses")
           .text()
           .optional()

@@ -101,7 +101,12 @@ engine::LaserSpec laser(const Config& c) {
   s.absorptivity = c.real("laser.absorptivity");
   s.spot_diameter = c.real("laser.spot_diameter");
   const double margin = c.real("laser.margin");
-  s.scan.area = {margin, c.real("bed.length") - margin, margin, c.real("bed.width") - margin};
+  // The shift moves the whole scan rectangle (a campaign's replicates draw it: where on its bed
+  // a replicate's scan lies is a nuisance of the experiment, docs/campaigns.md).
+  const double dx = c.real("laser.shift_x");
+  const double dy = c.real("laser.shift_y");
+  s.scan.area = {margin + dx, c.real("bed.length") - margin + dx, margin + dy,
+                 c.real("bed.width") - margin + dy};
   s.scan.hatch = c.real("laser.hatch");
   s.scan.speed = c.real("laser.speed");
   s.scan.jump_speed = c.real("laser.jump_speed");

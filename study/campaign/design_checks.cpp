@@ -1,0 +1,107 @@
+#include "campaign/design_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dmls::campaign {
+
+namespace {
+
+/// ScanPath's slack in "as many lines as fit" (engine/laser/scan_path.cpp).
+constexpr double kFitTolerance = 1e-9;
+
+/// The factor entry that varies `key`, 1-based, or 0.
+std::size_t factor_entry(const Plan& plan, const std::string& key) {
+  for (std::size_t i = 0; i < plan.factors.size(); ++i) {
+    if (plan.factors[i].key == key) return i + 1;
+  }
+  return 0;
+}
+
+/// The extreme of `key` over the design's box: its factor's bound, else the input's value.
+double extreme(const config::Config& c, const Plan& plan, const std::string& key, bool largest) {
+  const std::size_t entry = factor_entry(plan, key);
+  if (entry == 0) return c.real(key);
+  return largest ? plan.factors[entry - 1].max : plan.factors[entry - 1].min;
+}
+
+void scan_line_warning(const config::Config& c, const Plan& plan,
+                       std::vector<config::Diagnostic>& out) {
+  bool lasered = false;
+  for (std::size_t i = 1; i <= c.entries("stage"); ++i) {
+    lasered = lasered || c.text(config::entry_key("stage", i, "type")) == "laser";
+  }
+  if (!lasered) return;
+  // The narrowest scan rectangle and the widest hatch of the design's box.
+  const double margin = extreme(c, plan, "laser.margin", true);
+  const double length = extreme(c, plan, "bed.length", false) - 2 * margin;
+  const double width = extreme(c, plan, "bed.width", false) - 2 * margin;
+  const double hatch_max = extreme(c, plan, "laser.hatch", true);
+  const double hatch_min = extreme(c, plan, "laser.hatch", false);
+  const auto layers = static_cast<int>(c.integer("bed.layers"));
+  long fewest = -1;
+  double threshold = hatch_max;  // the hatch above which a layer has fewer than the minimum
+  for (int layer = 1; layer <= layers; ++layer) {
+    const double angle =
+        c.real("laser.hatch_angle") + (layer - 1) * c.real("laser.layer_rotation");
+    const long lines = scan_lines(length, width, hatch_max, angle);
+    fewest = fewest < 0 ? lines : std::min(fewest, lines);
+    const double across =
+        std::abs(length * std::sin(angle)) + std::abs(width * std::cos(angle));
+    threshold = std::min(threshold, across / kMinimumScanLines);
+  }
+  if (fewest >= kMinimumScanLines) return;
+  const std::size_t entry = factor_entry(plan, "laser.hatch");
+  const std::string key =
+      entry == 0 ? std::string("laser.hatch") : config::entry_key("design.factor", entry, "max");
+  const std::string range =
+      entry == 0 || threshold <= hatch_min
+          ? std::string("at every point")
+          : fmt::format("for laser.hatch from {:.4g} to {:.4g} mm", threshold * 1e3,
+                        hatch_max * 1e3);
+  out.push_back(diagnostic_at(
+      c, key,
+      fmt::format("the {:.4g} x {:.4g} mm scan rectangle holds {} scan line(s) per layer at a "
+                  "hatch of {:.4g} mm, fewer than {} {}: the hatch then moves only one line or "
+                  "two; widen the bed or the scan area (laser.margin), or lower the hatch range",
+                  length * 1e3, width * 1e3, fewest, hatch_max * 1e3, kMinimumScanLines,
+                  range)));
+}
+
+/// Responses the campaign uses (objective, constraints, named surrogates) that the source
+/// clamps at every point.
+void clamped_response_warning(const config::Config& c, std::vector<config::Diagnostic>& out) {
+  if (c.text("laser.source") != "rosenthal") return;
+  const std::string response = "peak_particle_temperature";
+  std::vector<std::string> uses{"optimize.objective"};
+  for (std::size_t i = 1; i <= c.entries("optimize.constraint"); ++i) {
+    uses.push_back(config::entry_key("optimize.constraint", i, "response"));
+  }
+  for (const std::string& key : uses) {
+    if (c.optional_text(key) != response) continue;
+    out.push_back(diagnostic_at(
+        c, key,
+        "peak_particle_temperature is the Rosenthal field's cap (laser.max_temperature, default "
+        "the liquidus) at every point: the field is unbounded under the beam, so the response "
+        "carries no information; use a surface source (laser.source = \"gaussian\") or another "
+        "response"));
+  }
+}
+
+}  // namespace
+
+long scan_lines(double area_length, double area_width, double hatch, double angle) {
+  const double across = std::abs(area_length * std::sin(angle)) + std::abs(area_width * std::cos(angle));
+  return static_cast<long>(std::floor(across / hatch + kFitTolerance));
+}
+
+std::vector<config::Diagnostic> design_warnings(const config::Config& c, const Plan& plan) {
+  std::vector<config::Diagnostic> warnings;
+  scan_line_warning(c, plan, warnings);
+  clamped_response_warning(c, warnings);
+  return warnings;
+}
+
+}  // namespace dmls::campaign

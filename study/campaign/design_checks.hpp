@@ -1,0 +1,28 @@
+#pragma once
+// Design sanity: what makes a campaign's answer meaningless, found before anything runs.
+//
+// A hatch study whose scan area holds one or two lines at most hatches only moves one line: the
+// "effect of hatch" it measures is the step from one line to two. A response that the source
+// clamps (the Rosenthal field is capped, so the peak particle temperature is the cap at every
+// point) carries no information. Both are warnings, located at the key to change, printed by
+// `check`, `--dry-run` and at the start of a campaign run.
+
+#include <string>
+#include <vector>
+
+#include "campaign/campaign_plan.hpp"
+#include "config/diagnostic.hpp"
+
+namespace dmls::campaign {
+
+/// The fewest scan lines per layer a design may have everywhere without a warning.
+inline constexpr int kMinimumScanLines = 3;
+
+/// Scan lines of one layer: as many hatch-wide strips as fit across the lines in the scan
+/// rectangle (ScanPath's placement rule) for lines at `angle` to the x axis.
+long scan_lines(double area_length, double area_width, double hatch, double angle);
+
+/// The warnings of a campaign's design, in file order.
+std::vector<config::Diagnostic> design_warnings(const config::Config& campaign, const Plan& plan);
+
+}  // namespace dmls::campaign
