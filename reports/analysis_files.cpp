@@ -63,6 +63,13 @@ FittedResponse fitted_response(const json& entry) {
   for (const json& c : entry.at("selection")) {
     r.candidates.push_back({c.at("model"), number_or_null(c.at("loo_rmse")), c.at("failure")});
   }
+  if (entry.contains("noise")) {
+    const json& noise = entry.at("noise");
+    r.noise_sd = number_or_null(noise.at("noise_sd"));
+    r.signal_sd = number_or_null(noise.at("signal_sd"));
+    r.distinguishable = noise.at("distinguishable").get<bool>();
+    if (noise.contains("anova")) r.anova_p = number_or_null(noise.at("anova").at("p_value"));
+  }
   return r;
 }
 

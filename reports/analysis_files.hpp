@@ -27,6 +27,12 @@ struct FittedResponse {
   /// The fitted model in a line: kriging's kernel, length-scales and nugget, or a polynomial's R².
   std::string details{};
   std::vector<CandidateModel> candidates{};
+  /// The noise of one run, the sd of the factors' effect, and whether that effect stands out of
+  /// the noise (with replicates: the ANOVA's p-value); absent in stores written before them.
+  std::optional<double> noise_sd{};
+  std::optional<double> signal_sd{};
+  std::optional<double> anova_p{};
+  std::optional<bool> distinguishable{};
 };
 
 struct SkippedResponse {

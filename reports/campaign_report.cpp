@@ -176,6 +176,26 @@ void add_surrogates(HtmlPage& page, const std::optional<SurrogateRecords>& surro
              rows);
   rows.clear();
   for (const FittedResponse& r : surrogates->responses) {
+    if (!r.distinguishable) continue;
+    rows.push_back({r.name, shown_in(r.signal_sd, r.unit), shown_in(r.noise_sd, r.unit),
+                    r.anova_p ? shown(*r.anova_p) : "–",
+                    *r.distinguishable
+                        ? "yes"
+                        : "no: run more replicates (campaign.replicates) or a larger bed"});
+  }
+  if (!rows.empty()) {
+    page.heading("Signal and noise", 3);
+    page.paragraph(
+        "How far each response's mean moves over the factors (sd of the surrogate's mean over the "
+        "design space) against how much one run scatters (noise sd: from the replicates, or the "
+        "model's nugget). With replicates the verdict is one-way ANOVA of the point means "
+        "against the runs within them (p < 0.05); without, the effect must reach twice the noise "
+        "sd of a point's mean (docs/surrogates.md).");
+    page.table({"response", "factor effect sd", "noise sd per run", "ANOVA p", "distinguishable"},
+               rows);
+  }
+  rows.clear();
+  for (const FittedResponse& r : surrogates->responses) {
     for (const CandidateModel& c : r.candidates) {
       rows.push_back({r.name, c.model, shown_in(c.loo_rmse, r.unit),
                       c.failure.empty() ? (c.model == r.model ? "chosen" : "") : c.failure});

@@ -94,32 +94,82 @@ void check_design_size(const config::Config& config, const AnalysisSettings& set
                         settings.model, factors, needed, plan.design_points()));
 }
 
-optimizer::TrainingData response_data(const Plan& plan, const Records& records,
-                                      std::size_t response) {
-  std::vector<Eigen::Index> rows;
-  std::vector<ReplicateSpread> spreads;
+std::vector<PointSpread> point_spreads(const Plan& plan, const Records& records,
+                                       std::size_t response) {
+  std::vector<PointSpread> points;
   for (const auto& [id, values] : values_by_point(records, response)) {
     const auto row = static_cast<Eigen::Index>(id - 1);
     if (row >= plan.values.rows()) continue;
     if (plan.origins[static_cast<std::size_t>(row)].kind == PointKind::verification) continue;
-    rows.push_back(row);
-    spreads.push_back(spread_of(values));
+    points.push_back({row, spread_of(values)});
   }
-  if (rows.empty()) {
+  return points;
+}
+
+optimizer::TrainingData response_data(const Plan& plan, const Records& records,
+                                      std::size_t response) {
+  const std::vector<PointSpread> points = point_spreads(plan, records, response);
+  if (points.empty()) {
     throw std::invalid_argument("no successful point has a value of this response");
   }
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(rows.size()), plan.values.cols());
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()), plan.values.cols());
   Eigen::VectorXd y(x.rows());
   Eigen::VectorXd counts(x.rows());
+  std::vector<ReplicateSpread> spreads;
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    x.row(i) = plan.values.row(rows[static_cast<std::size_t>(i)]);
-    y(i) = spreads[static_cast<std::size_t>(i)].mean;
-    counts(i) = spreads[static_cast<std::size_t>(i)].n;
+    const PointSpread& p = points[static_cast<std::size_t>(i)];
+    x.row(i) = plan.values.row(p.row);
+    y(i) = p.spread.mean;
+    counts(i) = p.spread.n;
+    spreads.push_back(p.spread);
   }
   const std::optional<Eigen::VectorXd> noise = noise_of_means(spreads);
   if (!noise) return optimizer::TrainingData(factor_space(plan), std::move(x), std::move(y));
   return optimizer::TrainingData(factor_space(plan), std::move(x), std::move(y), *noise,
                                  std::move(counts));
+}
+
+std::optional<optimizer::AnovaTest> replicate_anova(const std::vector<PointSpread>& points) {
+  Eigen::VectorXd means(static_cast<Eigen::Index>(points.size()));
+  Eigen::VectorXd variances(means.size());
+  Eigen::VectorXd counts(means.size());
+  for (Eigen::Index i = 0; i < means.size(); ++i) {
+    const ReplicateSpread& s = points[static_cast<std::size_t>(i)].spread;
+    means(i) = s.mean;
+    variances(i) = s.n >= 2 ? s.sd * s.sd : 0.0;
+    counts(i) = s.n;
+  }
+  try {
+    return optimizer::one_way_anova(means, variances, counts);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // no replicate, a single point, or no variation at all
+  }
+}
+
+NoiseVerdict noise_verdict(const optimizer::Surrogate& model,
+                           const std::vector<PointSpread>& points) {
+  NoiseVerdict v{optimizer::noise_summary(model), replicate_anova(points)};
+  v.distinguishable =
+      v.anova ? v.anova->p_value < kEffectLevel : v.summary.distinguishable;
+  return v;
+}
+
+std::string describe_noise(const std::string& response, const std::string& si_unit,
+                           const NoiseVerdict& v) {
+  const std::string unit = si_unit == "1" ? "" : " " + si_unit;
+  const std::string test =
+      v.anova ? fmt::format("one-way ANOVA over the replicates: F = {:.3g}, p = {:.3g}",
+                            v.anova->f, v.anova->p_value)
+              : fmt::format("model noise sd {:.3g}{} per run", v.summary.noise_sd, unit);
+  if (v.distinguishable) {
+    return fmt::format("{}: factor effect sd {:.3g}{} against noise sd {:.3g}{} per run ({})",
+                       response, v.summary.signal_sd, unit, v.summary.noise_sd, unit, test);
+  }
+  return fmt::format(
+      "{}: the factors' effect (sd {:.3g}{}) is not distinguishable from the noise (sd {:.3g}{} "
+      "per run; {}): its surrogate and optimum are not to be trusted; run more replicates "
+      "(campaign.replicates) or a larger bed",
+      response, v.summary.signal_sd, unit, v.summary.noise_sd, unit, test);
 }
 
 ResponseFits fit_responses(const config::Config& config, const AnalysisSettings& settings,
@@ -156,12 +206,18 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
       const optimizer::TrainingData data = response_data(plan, records, index);
       optimizer::Selection selection =
           optimizer::fit_by_name(data, settings.model, settings.kriging);
-      fits.models.push_back({name, response_specs()[index].unit, std::move(selection.model),
-                             std::move(selection.candidates)});
+      const std::string& unit = response_specs()[index].unit;
+      const NoiseVerdict verdict =
+          noise_verdict(*selection.model, point_spreads(plan, records, index));
+      fits.models.push_back(
+          {name, unit, std::move(selection.model), std::move(selection.candidates), verdict});
+      const ResponseModel& fitted = fits.models.back();
       spdlog::info("surrogate of {}: {} from {} points, leave-one-out RMSE {:.4g}, Q2 {:.3f}", name,
-                   fits.models.back().model->name(), data.size(),
-                   fits.models.back().model->leave_one_out().rmse,
-                   fits.models.back().model->leave_one_out().q2);
+                   fitted.model->name(), data.size(), fitted.model->leave_one_out().rmse,
+                   fitted.model->leave_one_out().q2);
+      const bool used = contains(required, name);
+      spdlog::log(verdict.distinguishable || !used ? spdlog::level::info : spdlog::level::warn,
+                  "  {}", describe_noise(name, unit, verdict));
     } catch (const std::invalid_argument& problem) {
       if (contains(required, name)) {
         reject_at(config, key_naming(settings, name),
@@ -195,9 +251,23 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
            {"loo_rmse", std::isfinite(c.loo_rmse) ? nlohmann::json(c.loo_rmse) : nlohmann::json()},
            {"failure", c.failure}});
     }
+    const auto finite = [](double v) {
+      return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+    };
+    nlohmann::json noise = {{"noise_sd", m.noise.summary.noise_sd},
+                            {"signal_sd", m.noise.summary.signal_sd},
+                            {"signal_to_noise", finite(m.noise.summary.ratio)},
+                            {"distinguishable", m.noise.distinguishable}};
+    if (m.noise.anova) {
+      noise["anova"] = {{"f", finite(m.noise.anova->f)},
+                        {"between_dof", m.noise.anova->between_dof},
+                        {"within_dof", m.noise.anova->within_dof},
+                        {"p_value", m.noise.anova->p_value}};
+    }
     responses.push_back({{"name", m.response},
                          {"unit", m.unit},
                          {"selection", candidates},
+                         {"noise", noise},
                          {"surrogate", m.model->to_json()}});
   }
   nlohmann::json skipped = nlohmann::json::array();

@@ -7,6 +7,7 @@
 // that cannot be fitted — constant, too few points — are skipped with their reason.
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,16 +16,51 @@
 #include "campaign/analysis_settings.hpp"
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_store.hpp"
+#include "campaign/point_means.hpp"
+#include "optimizer/anova.hpp"
 #include "optimizer/model_selection.hpp"
+#include "optimizer/noise_summary.hpp"
 
 namespace dmls::campaign {
+
+/// Whether a response's factor effect stands out of its noise: with replicates, one-way ANOVA of
+/// the point means against the runs within the points (p below kEffectLevel); without, the
+/// surrogate's signal against its noise model (optimizer/noise_summary.hpp).
+struct NoiseVerdict {
+  optimizer::NoiseSummary summary{};
+  std::optional<optimizer::AnovaTest> anova{};
+  bool distinguishable = false;
+};
+
+/// The significance level of the ANOVA's verdict.
+inline constexpr double kEffectLevel = 0.05;
 
 struct ResponseModel {
   std::string response{};
   std::string unit{};
   std::shared_ptr<const optimizer::Surrogate> model{};
   std::vector<optimizer::CandidateFit> candidates{};  ///< how each model of "auto" fared
+  NoiseVerdict noise{};
 };
+
+/// A point's replicate spread of one response, with the point's row in the plan.
+struct PointSpread {
+  Eigen::Index row = 0;
+  ReplicateSpread spread{};
+};
+
+/// The spreads of the successful design and refinement points that have a value of `response`.
+std::vector<PointSpread> point_spreads(const Plan& plan, const Records& records,
+                                       std::size_t response);
+
+/// The verdict of `model`, fitted to the means of `points`.
+NoiseVerdict noise_verdict(const optimizer::Surrogate& model,
+                           const std::vector<PointSpread>& points);
+
+/// One line on the verdict, in the response's unit, with what to do when the effect is lost in
+/// the noise.
+std::string describe_noise(const std::string& response, const std::string& unit,
+                           const NoiseVerdict& verdict);
 
 struct ResponseFits {
   std::vector<ResponseModel> models{};

@@ -5,4 +5,5 @@ target_sources(dmls_tests PRIVATE
   test_campaign_scaling.cpp
   test_point_stages.cpp
   test_refinement.cpp
+  test_replicates.cpp
 )

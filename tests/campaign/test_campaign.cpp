@@ -207,6 +207,121 @@ TEST_F(Campaign, MoreSamplesKeepTheFinishedPoints) {
   EXPECT_NE(extended.err.find("3 finished before"), std::string::npos) << extended.err;
 }
 
+/// The tiny campaign with `replicates` replicate beds.
+std::string replicated(std::string campaign, int replicates) {
+  const std::string seed = "seed = 3\n";
+  return campaign.replace(campaign.find(seed), seed.size(),
+                          seed + "replicates = " + std::to_string(replicates) + "\n");
+}
+
+TEST_F(Campaign, ReplicatesRunEveryPointOnEachReplicateBedAndSummariseThem) {
+  const dmls::testing::Outcome result = run(write(replicated(tiny_campaign(3), 2)).string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::size_t beds = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out() / "beds")) ++beds;
+  EXPECT_EQ(beds, 2u) << "one bed per replicate";
+  EXPECT_TRUE(fs::exists(out() / "points" / "000003-r2" / "result.json"));
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(results.size(), 7u) << "one row per point and replicate";
+  const std::size_t replicate = column(results[0], "replicate");
+  const std::size_t mean = column(results[0], "final_mean_temperature");
+  ASSERT_LT(replicate, results[0].size());
+  const auto points = csv(out() / "points.csv");
+  ASSERT_EQ(points.size(), 4u);
+  const std::size_t n = column(points[0], "n");
+  const std::size_t point_mean = column(points[0], "final_mean_temperature_mean");
+  const std::size_t point_sd = column(points[0], "final_mean_temperature_sd");
+  bool beds_differ = false;
+  for (std::size_t p = 1; p <= 3; ++p) {
+    const std::vector<std::string>& first = results[2 * p - 1];
+    const std::vector<std::string>& second = results[2 * p];
+    EXPECT_EQ(first[replicate], "1");
+    EXPECT_EQ(second[replicate], "2");
+    const double a = std::stod(first[mean]);
+    const double b = std::stod(second[mean]);
+    beds_differ = beds_differ || a != b;
+    EXPECT_EQ(points[p][n], "2");
+    EXPECT_NEAR(std::stod(points[p][point_mean]), (a + b) / 2, 1e-9 * std::abs(a));
+    EXPECT_NEAR(std::stod(points[p][point_sd]), std::abs(a - b) / std::sqrt(2.0),
+                1e-9 * std::abs(a) + 1e-12);
+  }
+  EXPECT_TRUE(beds_differ) << "the replicates ran on different beds";
+}
+
+TEST_F(Campaign, AReplicatedCampaignResumedAfterAKillLosesNoRecord) {
+  const fs::path file = write(replicated(tiny_campaign(4, "", "20 ms"), 3));
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string output = (out()).string();
+    execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
+          output.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  std::size_t finished = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    finished = 0;
+    if (fs::exists(out() / "points")) {
+      for (const auto& entry : fs::directory_iterator(out() / "points")) {
+        finished += fs::exists(entry.path() / "result.json");
+      }
+    }
+    if (finished >= 4) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_GE(finished, 4u) << "the campaign did not get far enough to be killed mid-way";
+  std::map<std::string, fs::file_time_type> before;
+  for (const auto& entry : fs::directory_iterator(out() / "points")) {
+    if (fs::exists(entry.path() / "result.json")) {
+      before[entry.path().filename()] = fs::last_write_time(entry.path() / "result.json");
+    }
+  }
+  ASSERT_LT(before.size(), 12u) << "every record finished before the kill";
+  const dmls::testing::Outcome resumed = run(file.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  for (const auto& [name, time] : before) {
+    EXPECT_EQ(fs::last_write_time(out() / "points" / name / "result.json"), time)
+        << name << " was recomputed";
+  }
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(results.size(), 13u) << "4 points x 3 replicates";
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    EXPECT_EQ(results[i][column(results[0], "status")], "done");
+  }
+  EXPECT_NE(resumed.err.find(std::to_string(before.size()) + " finished before"), std::string::npos)
+      << resumed.err;
+}
+
+TEST_F(Campaign, TooFewScanLinesAreAWarningAtTheHatchFactorsLine) {
+  // The tiny bed's scan rectangle is 0.24 x 0.18 mm: a hatch of 0.1 mm gives 1 line along x.
+  const std::string factor =
+      "\n[[design.factor]]\nkey = \"laser.hatch\"\nmin = \"0.03 mm\"\nmax = \"0.1 mm\"\n";
+  const std::string text = tiny_campaign(4, factor);
+  const fs::path file = write(text);
+  const dmls::testing::Outcome checked = run_dmls("check " + file.string(), folder_);
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+  // The line of the factor's max, counted in the file.
+  const std::size_t at = text.find("max = \"0.1 mm\"");
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  const std::string expected = fmt::format("tiny.toml:{}:7: warning: design.factor[3].max:", line);
+  EXPECT_NE(checked.out.find(expected), std::string::npos) << checked.out;
+  EXPECT_NE(checked.out.find("fewer than 3 for laser.hatch from 0.06 to 0.1 mm"),
+            std::string::npos)
+      << checked.out;
+  const dmls::testing::Outcome dry = run(file.string() + " --dry-run");
+  EXPECT_NE(dry.out.find(expected), std::string::npos) << dry.out;
+  // A hatch range that keeps three lines everywhere is not warned about.
+  const std::string fine =
+      "\n[[design.factor]]\nkey = \"laser.hatch\"\nmin = \"0.03 mm\"\nmax = \"0.06 mm\"\n";
+  const dmls::testing::Outcome quiet =
+      run_dmls("check " + write(tiny_campaign(4, fine)).string(), folder_);
+  EXPECT_EQ(quiet.out.find("warning"), std::string::npos) << quiet.out;
+}
+
 TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
   const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
