@@ -54,8 +54,13 @@ Hdf5Writer::Hdf5Writer(const std::filesystem::path& file, Mode mode)
   if (mode == Mode::append && std::filesystem::exists(file)) {
     open_->handle = open_->check(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open the file");
   } else {
-    open_->handle = open_->check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                                 "create the file");
+    // The 1.8 file format stores attributes densely, so that an attribute may exceed the 64 KiB
+    // of the original format: campaign.h5 keeps surrogate.json whole as one.
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    open_->handle = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+    H5Pclose(access);
+    open_->check(open_->handle, "create the file");
   }
 }
 

@@ -6,4 +6,5 @@ target_sources(dmls_tests PRIVATE
   test_point_stages.cpp
   test_refinement.cpp
   test_replicates.cpp
+  test_hdf5_writer.cpp
 )
