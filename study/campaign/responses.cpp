@@ -21,7 +21,7 @@ struct RegionHistory {
   double sintered = kNaN;
   double molten = kNaN;
   double time_above = kNaN;
-  double in_window = kNaN;  ///< of the surface: peak temperature in [T_s, liquidus)
+  double in_window = kNaN;  ///< of the hatched surface: peak temperature in [T_s, liquidus)
 };
 
 /// Thermal history of the scanned region's particles at the end of the run.
@@ -32,6 +32,7 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
                                ? m.solidus
                                : r.spec.thermal.sintering_temperature;
   const std::vector<bool> surface = simulation::surface_particles(p);
+  const engine::ScanPath path(laser.scan);  // the first layer's lines
   std::size_t count = 0, sintered = 0, molten = 0, on_surface = 0, in_window = 0;
   double time = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -40,7 +41,7 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
     sintered += p.peak_temperature[i] >= threshold ? 1 : 0;
     molten += (p.thermal_state[i] & engine::thermal_state::kMolten) ? 1 : 0;
     time += p.time_sintering[i];
-    if (!surface[i]) continue;
+    if (!surface[i] || !simulation::in_hatched_strips(p.position[i], path)) continue;
     ++on_surface;
     in_window += p.peak_temperature[i] >= threshold && p.peak_temperature[i] < m.liquidus ? 1 : 0;
   }
@@ -74,7 +75,7 @@ const std::vector<ResponseSpec>& response_specs() {
       {"wall_time", "s", "elapsed time of the point's simulation"},
       // Last, so that the records of stores written before it keep their positions.
       {"sintering_window_fraction", "1",
-       "fraction of the scanned surface's particles whose peak temperature lies in the sintering "
+       "fraction of the hatched surface's particles whose peak temperature lies in the sintering "
        "window [sintering temperature, liquidus)"},
   };
   return specs;

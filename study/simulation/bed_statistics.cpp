@@ -49,6 +49,20 @@ TemperatureStatistics temperature_statistics(const engine::Particles& p,
   return statistics(p, [&](std::size_t i) { return in_region(p.position[i], region); });
 }
 
+bool in_hatched_strips(const engine::Vec3& x, const engine::ScanPath& path) {
+  const double half = path.settings().hatch / 2;
+  for (const engine::ScanSegment& s : path.segments()) {
+    if (!s.beam_on) continue;
+    const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
+    const double length = std::hypot(dx, dy);
+    if (!(length > 0.0)) continue;
+    const double along = ((x.x - s.x0) * dx + (x.y - s.y0) * dy) / length;
+    const double across = ((x.y - s.y0) * dx - (x.x - s.x0) * dy) / length;
+    if (along >= 0.0 && along <= length && std::abs(across) <= half) return true;
+  }
+  return false;
+}
+
 std::vector<bool> surface_particles(const engine::Particles& p) {
   if (p.empty()) return {};
   double diameter = 0.0;
