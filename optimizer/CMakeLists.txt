@@ -20,6 +20,7 @@ add_library(dmls_optimizer STATIC
   noise_summary.cpp
   optimisation_terms.cpp
   optimise.cpp
+  optimum_interval.cpp
   polynomial_basis.cpp
   polynomial_surface.cpp
   robust_cholesky.cpp

@@ -9,6 +9,7 @@ target_sources(dmls_tests PRIVATE
   test_kriging.cpp
   test_noise_summary.cpp
   test_optimize.cpp
+  test_optimum_interval.cpp
   test_polynomial.cpp
   test_sobol.cpp
   test_stochastic_kriging.cpp
