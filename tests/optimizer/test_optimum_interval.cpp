@@ -89,10 +89,11 @@ TEST(OptimumInterval, RedrawsWithTheBestAvailableNoise) {
 // 40 replicated campaigns of the bowl (8 runs of sd 0.15 at 10 points, seeds 1-40), each with a
 // 95 % interval from 200 resamples: the true minimum must lie inside at least 30 of them. The
 // interval holds the hyperparameters, whose own uncertainty it cannot see: over 400 campaigns it
-// covered 86 %, its width underestimating the fitted optimum's true spread by a quarter. With
-// coverage 86 % the count is Binomial(40, 0.86) and P(< 30) = 1.9 %; an interval of 60 %
-// coverage (half the width) passes with probability 3.5 %. (Observed here: 35 of 40, median
-// width 0.085.)
+// covered 86 %, its width underestimating the fitted optimum's true spread (sd 0.033) by a
+// quarter. With coverage 86 % the count is Binomial(40, 0.86) and P(< 30) = 1.9 %; half the
+// noise gives 23 of 40. An interval must not be wide for safety either: the median width must
+// stay below the true spread's 95 % range, 2 x 1.96 x 0.033 = 0.13, which a refit forgetting the
+// known noise (interpolating it, width 0.23) exceeds. (Observed: 35 of 40, median width 0.086.)
 TEST(OptimumInterval, CoversTheTrueOptimumOfANoisyQuadratic) {
   int covered = 0;
   std::vector<double> widths;
@@ -107,6 +108,7 @@ TEST(OptimumInterval, CoversTheTrueOptimumOfANoisyQuadratic) {
   const double median_width = 0.5 * (widths[19] + widths[20]);
   EXPECT_GE(covered, 30);
   EXPECT_GT(median_width, 0.0);
+  EXPECT_LT(median_width, 0.13);
   RecordProperty("covered_of_40", covered);
   RecordProperty("median_width", std::to_string(median_width));
 }
