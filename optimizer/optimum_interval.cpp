@@ -16,16 +16,6 @@
 namespace dmls::optimizer {
 namespace {
 
-/// A resample only has to find the bottom of a basin the full search already located once, so a
-/// quarter of the budget does; the floor keeps a deliberately small budget usable.
-OptimiserSettings bootstrap_budget(OptimiserSettings settings) {
-  constexpr int fraction = 4;
-  constexpr int floor = 100;
-  settings.global_evaluations = std::max(floor, settings.global_evaluations / fraction);
-  settings.local_evaluations = std::max(floor, settings.local_evaluations / fraction);
-  return settings;
-}
-
 /// The same points with responses y + e, e_i ~ N(0, variance_i), and the same noise record: the
 /// refit must smooth the redrawn means by the same known amount as the original fit.
 TrainingData redrawn(const TrainingData& data, const Eigen::VectorXd& sd, gsl_rng* rng) {
@@ -98,7 +88,6 @@ OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& 
                                 std::to_string(level));
   }
   const Eigen::VectorXd sd = observation_noise_variance(objective).cwiseSqrt();
-  const OptimiserSettings budget = bootstrap_budget(settings);
   const std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937),
                                                               &gsl_rng_free);
   gsl_rng_set(rng.get(), seed);
@@ -111,7 +100,7 @@ OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& 
   for (int b = 0; b < resamples; ++b) {
     const TrainingData data = redrawn(objective.data(), sd, rng.get());
     const std::optional<Eigen::VectorXd> optimum =
-        resampled_optimum(objective, data, space, sense, constraints, budget);
+        resampled_optimum(objective, data, space, sense, constraints, settings);
     if (!optimum) {
       ++interval.infeasible;
       continue;

@@ -49,15 +49,18 @@ Eigen::VectorXd observation_noise_variance(const Surrogate& model);
 /// e_i ~ N(0, v_i) from observation_noise_variance, the model is refitted with its
 /// hyperparameters kept (Surrogate::refit; the data's noise record is kept too), and its mean is
 /// optimised again over the same space, sense and constraints. y_i + e_i rather than the fitted
-/// value + e_i: with the hyperparameters kept the refitted mean is the model's mean plus the
-/// smoothed perturbation, so the resampled optima scatter around the model's own optimum.
+/// value + e_i: with the hyperparameters kept the refitted mean is (very nearly, the model
+/// being linear in y) the model's mean plus the smoothed perturbation, so the resampled optima
+/// scatter around the model's own optimum instead of a twice-smoothed one. Held hyperparameters
+/// also mean the interval cannot see their uncertainty, and it runs narrow: 95 % intervals of a
+/// replicated 10-point kriging covered the true optimum in 86 % of campaigns.
 /// Constraints are taken as given, not resampled: they usually bound other responses whose own
-/// uncertainty is a question of feasibility, not of this interval. Each optimisation runs at a
-/// quarter of the settings' evaluation budgets (at least 100 each): a resample only needs to find
-/// the basin's bottom again, and 200 full searches would cost minutes. Resamples whose optimum is
+/// uncertainty is a question of feasibility, not of this interval. Each resample is searched with
+/// the full settings: a cut budget moved constrained 3-factor intervals by a third of their
+/// width, and 200 full searches of a 3-factor kriging take about 2 s. Resamples whose optimum is
 /// infeasible, or whose refit or search fails, are counted and left out of the quantiles.
 /// Deterministic for a seed (GSL's Mersenne twister). Throws std::invalid_argument for fewer than
-/// 2 resamples or a level outside (0, 1).
+/// 2 resamples, a level outside (0, 1), or settings optimise() rejects.
 OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& space, Sense sense,
                                  const std::vector<Constraint>& constraints = {},
                                  const OptimiserSettings& settings = {}, int resamples = 200,

@@ -37,8 +37,7 @@ TrainingData replicated_bowl(double sigma, unsigned long seed) {
   return t::replicated_data(bowl, t::forrester_space(), ten_points(), 8, sigma, seed);
 }
 
-/// Small budgets (the bootstrap's floor of 100 evaluations each): a 1-D bowl needs no more, and
-/// the coverage test runs thousands of optimisations.
+/// Small budgets: a 1-D bowl needs no more, and the coverage test runs 8000 optimisations.
 OptimiserSettings small_budget() {
   OptimiserSettings settings;
   settings.global_evaluations = 400;
