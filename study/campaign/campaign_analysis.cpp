@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -12,6 +13,8 @@
 #include "campaign/responses.hpp"
 #include "campaign/sensitivity_tables.hpp"
 #include "campaign/surrogate_tables.hpp"
+#include "optimizer/optimum_interval.hpp"
+#include "reports/display_units.hpp"
 
 namespace dmls::campaign {
 
@@ -60,12 +63,42 @@ std::string csv_text(const reports::CsvTable& table) {
   return text.str();
 }
 
-void report_optimum(const AnalysisSettings& settings,
-                    const optimizer::OptimisationResult& optimum) {
+/// The number of bootstrap resamples of the optimum's interval: 200 resolve the 2.5 and 97.5 %
+/// quantiles to about a percent of the range and take seconds (optimum_interval.hpp).
+constexpr int kIntervalResamples = 200;
+
+/// A value in the unit a person reads it in (mm, mm/s, W, ...).
+std::string in_display_unit(double si_value, const std::string& si_unit) {
+  const reports::DisplayUnit unit = reports::display_unit(si_unit);
+  const std::string number = fmt::format("{:.4g}", si_value * unit.scale);
+  return unit.unit.empty() ? number : number + " " + unit.unit;
+}
+
+std::string unit_of(const Plan& plan, const std::string& key) {
+  for (const Factor& f : plan.factors) {
+    if (f.key == key) return f.unit;
+  }
+  return "";
+}
+
+void report_optimum(const AnalysisSettings& settings, const Plan& plan,
+                    const optimizer::OptimisationResult& optimum,
+                    const optimizer::OptimumInterval& interval) {
   std::string where;
   for (const optimizer::VariableResult& v : optimum.variables) {
-    where += fmt::format("{}{} = {:.6g} ({})", where.empty() ? "" : ", ", v.name, v.value,
-                         optimizer::to_string(v.bound));
+    const std::string unit = unit_of(plan, v.name);
+    where += fmt::format("{}{} = {}", where.empty() ? "" : ", ", v.name,
+                         in_display_unit(v.value, unit));
+    for (const optimizer::VariableInterval& i : interval.variables) {
+      if (i.name != v.name || !std::isfinite(i.low)) continue;
+      const reports::DisplayUnit shown = reports::display_unit(unit);
+      where += fmt::format(" ({:.0f} % interval {:.4g}-{:.4g}{})", 100 * interval.level,
+                           i.low * shown.scale, i.high * shown.scale,
+                           shown.unit.empty() ? "" : " " + shown.unit);
+    }
+    if (v.bound != optimizer::BoundStatus::interior) {
+      where += fmt::format(" [{} bound]", optimizer::to_string(v.bound));
+    }
   }
   spdlog::info("optimum of {}: {:.6g} predicted at {}{}", *settings.objective, optimum.objective,
                where, optimum.feasible ? "" : " — the constraints cannot all be met");
@@ -81,6 +114,22 @@ void report_optimum(const AnalysisSettings& settings,
   }
 }
 
+nlohmann::json interval_json(const Plan& plan, const optimizer::OptimumInterval& interval) {
+  nlohmann::json variables = nlohmann::json::object();
+  const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  for (const optimizer::VariableInterval& i : interval.variables) {
+    variables[i.name] = {{"low", finite(i.low)},
+                         {"median", finite(i.median)},
+                         {"high", finite(i.high)},
+                         {"unit", unit_of(plan, i.name)}};
+  }
+  return {{"level", interval.level},
+          {"method", "parametric bootstrap of the objective's surrogate (hyperparameters kept)"},
+          {"resamples", interval.resamples},
+          {"infeasible", interval.infeasible},
+          {"variables", variables}};
+}
+
 /// Returns the optimum (every factor), through which the surrogate tables are drawn.
 Eigen::VectorXd optimise_and_verify(const config::Config& config, const AnalysisSettings& settings,
                                     Plan& plan, const Records& records,
@@ -88,7 +137,10 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
                                     const RunAddedPoints& run_added) {
   const CampaignProblem problem = make_problem(config, settings, plan, fits);
   const optimizer::OptimisationResult optimum = find_optimum(config, settings, problem);
-  report_optimum(settings, optimum);
+  const optimizer::OptimumInterval interval = optimizer::optimum_interval(
+      *fits.find(*settings.objective)->model, problem.space, settings.sense, problem.constraints,
+      settings.optimiser, kIntervalResamples, settings.optimiser.seed);
+  report_optimum(settings, plan, optimum, interval);
   std::optional<int> verification;
   if (settings.verify) {
     const Eigen::VectorXd point = verification_point(plan, optimum);
@@ -99,7 +151,8 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
       run_added(*verification, 1);
     }
   }
-  const nlohmann::json record = optimum_json(config, settings, plan, fits, optimum, verification, records);
+  nlohmann::json record = optimum_json(config, settings, plan, fits, optimum, verification, records);
+  record["interval"] = interval_json(plan, interval);
   if (verification && record["verification"].contains("comparison")) {
     const auto& objective = record["verification"]["comparison"][*settings.objective];
     const int n = objective["simulated_n"].get<int>();

@@ -401,6 +401,18 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   const nlohmann::json& verified = optimum["verification"]["comparison"]["temperature_cv"];
   EXPECT_EQ(verified["simulated"].get<double>(),
             std::stod(results[7][column(header, "temperature_cv")]));
+  // The optimum's interval covers the free factor only, within its bounds, and is on the screen
+  // in the factor's display unit.
+  const nlohmann::json& interval = optimum["interval"]["variables"];
+  ASSERT_TRUE(interval.contains("laser.speed")) << optimum.dump(1);
+  EXPECT_FALSE(interval.contains("laser.power")) << "a fixed factor has no interval";
+  const double low = interval["laser.speed"]["low"];
+  const double high = interval["laser.speed"]["high"];
+  EXPECT_LE(0.8, low);
+  EXPECT_LE(low, high);
+  EXPECT_LE(high, 1.0);
+  EXPECT_NE(first.err.find("laser.speed = "), std::string::npos) << first.err;
+  EXPECT_NE(first.err.find(" mm/s (95 % interval "), std::string::npos) << first.err;
 
   // predict rebuilds the model from surrogate.json alone; at the optimum (its default) it must
   // give the optimiser's objective.
