@@ -77,11 +77,11 @@ std::optional<double> effective_best(const Surrogate& model, const std::vector<E
   return best;
 }
 
-/// EI (times feasibility) of a noise-free model, or augmented EI when the model predicts noise;
-/// with noise, nothing is proposed within the request's min_separation of the model's points
-/// (training points and the batch's earlier ones, which the believer model holds).
+/// EI (times feasibility) of a noise-free model, or augmented EI when the model predicts noise.
+/// Nothing is proposed within the request's min_separation of the batch's earlier points
+/// (`chosen`) and, with noise, of the model's training points too.
 PointFunction acquisition(const Surrogate& model, const BatchRequest& request,
-                          const BallExclusion& failures) {
+                          const BallExclusion& failures, const Eigen::MatrixXd& chosen) {
   const TrainingData& data = model.data();
   const double noise_variance = model.predict(data.x().topRows(1)).noise_variance;
   const bool noisy = noise_variance > 0.0;
@@ -89,9 +89,8 @@ PointFunction acquisition(const Surrogate& model, const BatchRequest& request,
   const std::vector<Eigen::Index> rows = feasible_rows(data, request);
   const std::optional<double> best =
       noisy ? effective_best(model, rows, request.sense) : best_observed(data, rows, request.sense);
-  const BallExclusion separation(data.space(),
-                                 noisy ? data.x() : Eigen::MatrixXd(0, data.space().dimension()),
-                                 request.min_separation);
+  // The believer model's data hold the batch's earlier points after the training points.
+  const BallExclusion separation(data.space(), noisy ? data.x() : chosen, request.min_separation);
   return [&model, &request, &failures, separation, best, noise_sd](const Eigen::VectorXd& point) {
     if (failures.excludes(point) || separation.excludes(point)) return 0.0;
     const double probability = feasibility(point, request.constraints);
@@ -121,8 +120,8 @@ Batch propose_batch(const TrainingData& data, const SurrogateFactory& fit,
               Eigen::VectorXd(request.size)};
   for (int q = 0; q < request.size; ++q) {
     const OptimisationResult chosen =
-        optimise(request.space, acquisition(*model, request, failures), Sense::maximise,
-                 request.known_constraints, request.search);
+        optimise(request.space, acquisition(*model, request, failures, batch.points.topRows(q)),
+                 Sense::maximise, request.known_constraints, request.search);
     batch.points.row(q) = chosen.point.transpose();
     batch.acquisition(q) = chosen.objective;
     if (q + 1 == request.size) break;

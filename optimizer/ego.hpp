@@ -50,11 +50,12 @@ struct BatchRequest {
   /// range, so the next proposal is no near twin of a failed point, yet one failure cannot hide
   /// much of the space (a failing region is carved out failure by failure).
   double failure_radius = 0.1;
-  /// For a model that predicts noise: no point is proposed closer than this to a training point
-  /// or to another point of the batch, as a Euclidean distance on the unit cube of all factors
-  /// (5 % of a factor's range along one axis). Near a simulated point a noisy run adds little
-  /// beyond a replicate, and a batch that clusters wastes parallel runs. Not applied without
-  /// noise: there EGO converges by sampling ever closer to the optimum.
+  /// No point of a batch is proposed closer than this to another point of the batch and, for a
+  /// model that predicts noise, to a training point, as a Euclidean distance on the unit cube of
+  /// all factors (5 % of a factor's range along one axis): a batch that clusters wastes parallel
+  /// runs, and near a simulated point a noisy run adds little beyond a replicate. Training points
+  /// are not kept at a distance without noise: there EGO converges by sampling ever closer to the
+  /// optimum.
   double min_separation = 0.05;
 };
 

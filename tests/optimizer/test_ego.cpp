@@ -138,6 +138,33 @@ TEST(Ego, NoisyBatchPointsKeepTheirSeparation) {
   }
 }
 
+// Without noise too, the points of one batch keep their distance from each other (a constant
+// liar pretends the best value at each chosen point, which on its own can leave the acquisition
+// highest right beside it).
+TEST(Ego, NoiseFreeBatchPointsKeepTheirSeparationFromEachOther) {
+  const FactorSpace space = t::branin_space();
+  const Eigen::MatrixXd x = t::lhs_points(space, 10, 3);
+  Eigen::VectorXd y(x.rows());
+  for (Eigen::Index i = 0; i < x.rows(); ++i) y(i) = t::branin(x.row(i).transpose());
+  const TrainingData data(space, x, y);
+  const SurrogateFactory fit = [](const TrainingData& d) -> std::unique_ptr<Surrogate> {
+    return fit_kriging(d);
+  };
+  ASSERT_EQ(fit(data)->predict(data.x().topRows(1)).noise_variance, 0.0);
+  for (const BatchStrategy strategy :
+       {BatchStrategy::kriging_believer, BatchStrategy::constant_liar}) {
+    BatchRequest request{SearchSpace::whole(space), Sense::minimise, 6, strategy};
+    request.min_separation = 0.25;
+    const Batch batch = propose_batch(data, fit, request);
+    const Eigen::MatrixXd cube = space.cube().to_cube(batch.points);
+    for (Eigen::Index i = 0; i < cube.rows(); ++i) {
+      for (Eigen::Index j = 0; j < i; ++j) {
+        EXPECT_GE((cube.row(i) - cube.row(j)).norm(), 0.25) << i << ", " << j;
+      }
+    }
+  }
+}
+
 // With noise the acquisition is AEI against the effective best: the model's mean at the training
 // point minimising mean + sd, not the best (lucky) observed mean.
 TEST(Ego, NoisyAcquisitionIsAugmentedExpectedImprovement) {
