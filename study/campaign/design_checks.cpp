@@ -79,6 +79,19 @@ void clamped_response_warning(const config::Config& c, std::vector<config::Diagn
   for (std::size_t i = 1; i <= c.entries("optimize.constraint"); ++i) {
     uses.push_back(config::entry_key("optimize.constraint", i, "response"));
   }
+  for (const char* spread : {"temperature_cv", "temperature_std"}) {
+    if (c.optional_text("optimize.objective") != spread ||
+        c.text("optimize.sense") != "minimize") {
+      continue;
+    }
+    out.push_back(diagnostic_at(
+        c, "optimize.objective",
+        fmt::format("minimising {} with the Rosenthal source rewards saturation: the field is "
+                    "capped (laser.max_temperature, default the liquidus), so a surface heated "
+                    "to the cap everywhere is perfectly uniform; use sintering_window_fraction "
+                    "(docs/responses.md) or a surface source",
+                    spread)));
+  }
   for (const std::string& key : uses) {
     if (c.optional_text(key) != response) continue;
     out.push_back(diagnostic_at(

@@ -4,7 +4,8 @@
 // A hatch study whose scan area holds one or two lines at most hatches only moves one line: the
 // "effect of hatch" it measures is the step from one line to two. A response that the source
 // clamps (the Rosenthal field is capped, so the peak particle temperature is the cap at every
-// point) carries no information. Both are warnings, located at the key to change, printed by
+// point) carries no information, and a spread of temperatures minimised under that cap rewards
+// a surface saturated at it. Both are warnings, located at the key to change, printed by
 // `check`, `--dry-run` and at the start of a campaign run.
 
 #include <string>

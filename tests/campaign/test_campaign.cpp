@@ -458,6 +458,20 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   EXPECT_EQ(read_json(out() / "optimum.json"), optimum);
 }
 
+TEST_F(Campaign, MinimisingASpreadUnderTheRosenthalCapIsAWarning) {
+  const std::string text = tiny_campaign(5) + kOptimize;
+  const dmls::testing::Outcome checked = run_dmls("check " + write(text).string(), folder_);
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+  const std::size_t at = text.find("objective = ");
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  EXPECT_NE(checked.out.find(fmt::format("tiny.toml:{}:13: warning: optimize.objective: "
+                                         "minimising temperature_cv with the Rosenthal source "
+                                         "rewards saturation",
+                                         line)),
+            std::string::npos)
+      << checked.out;
+}
+
 TEST_F(Campaign, TooFewPointsForTheModelAreRefusedBeforeAnythingRuns) {
   std::string text = tiny_campaign(4) + "\n[surrogate]\nmodel = \"quadratic\"\n";
   const dmls::testing::Outcome refused = run(write(text).string());
