@@ -65,6 +65,7 @@ class Kriging final : public Surrogate {
   nlohmann::json to_json() const override;
 
   const KrigingHyperparameters& hyperparameters() const { return hyperparameters_; }
+  const KrigingForm& form() const { return form_; }
   /// Diagonal jitter the Cholesky factorisation needed, relative to the process variance.
   double jitter() const { return gls_.jitter(); }
   /// Log-likelihood of the standardised responses at these hyperparameters: profiled over the

@@ -60,6 +60,19 @@ SurrogateFactory factory_for(ModelSpec spec) {
   return [spec = std::move(spec)](const TrainingData& data) { return fit_model(data, spec); };
 }
 
+SurrogateFactory refit_anew(std::shared_ptr<const Surrogate> model) {
+  if (const auto* kriging = dynamic_cast<const Kriging*>(model.get())) {
+    KrigingOptions options;
+    options.form = kriging->form();
+    // A fitted nugget is positive (at least its lower bound); an interpolator's is exactly 0.
+    options.estimate_nugget = kriging->hyperparameters().nugget > 0.0;
+    return [options](const TrainingData& data) -> std::unique_ptr<Surrogate> {
+      return fit_kriging(data, options);
+    };
+  }
+  return [model = std::move(model)](const TrainingData& data) { return model->refit(data); };
+}
+
 std::vector<ModelSpec> default_candidates() {
   return candidates_with({});
 }

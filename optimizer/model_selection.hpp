@@ -23,6 +23,11 @@ ModelSpec model_from_name(const std::string& name, const KrigingOptions& kriging
 std::unique_ptr<Surrogate> fit_model(const TrainingData& data, const ModelSpec& spec);
 SurrogateFactory factory_for(ModelSpec spec);
 
+/// A factory fitting models of `model`'s kind to new data with their hyperparameters estimated
+/// anew: kriging with the same kernel, trend and nugget choice (known noise comes with the data);
+/// any other model (a polynomial has none to estimate) by its refit.
+SurrogateFactory refit_anew(std::shared_ptr<const Surrogate> model);
+
 /// linear, interactions, quadratic, kriging (Matérn-5/2), kriging (squared exponential), each
 /// with a constant trend, then kriging (Matérn-5/2, constant trend) with an estimated nugget:
 /// simplest first, and smoothing last, so that a noisy response without replicates is smoothed

@@ -28,14 +28,14 @@ TrainingData redrawn(const TrainingData& data, const Eigen::VectorXd& sd, gsl_rn
 
 /// The optimum's free variables for one resample, or nothing when the refit or the search fails
 /// or the optimum breaks a constraint: such a resample says where no feasible optimum is.
-std::optional<Eigen::VectorXd> resampled_optimum(const Surrogate& objective,
+std::optional<Eigen::VectorXd> resampled_optimum(const SurrogateFactory& refit,
                                                  const TrainingData& data, const SearchSpace& space,
                                                  Sense sense,
                                                  const std::vector<Constraint>& constraints,
                                                  const OptimiserSettings& settings) {
   std::shared_ptr<const Surrogate> refitted;
   try {
-    refitted = objective.refit(data);
+    refitted = refit(data);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // degenerate redraw, e.g. a factorisation singular beyond jitter
   }
@@ -78,7 +78,7 @@ Eigen::VectorXd observation_noise_variance(const Surrogate& model) {
 OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& space, Sense sense,
                                  const std::vector<Constraint>& constraints,
                                  const OptimiserSettings& settings, int resamples,
-                                 unsigned long seed, double level) {
+                                 unsigned long seed, double level, const SurrogateFactory& refit) {
   if (resamples < 2) {
     throw std::invalid_argument("an optimum interval needs at least 2 resamples, got " +
                                 std::to_string(resamples));
@@ -88,6 +88,8 @@ OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& 
                                 std::to_string(level));
   }
   const Eigen::VectorXd sd = observation_noise_variance(objective).cwiseSqrt();
+  const SurrogateFactory fit =
+      refit ? refit : [&objective](const TrainingData& d) { return objective.refit(d); };
   const std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937),
                                                               &gsl_rng_free);
   gsl_rng_set(rng.get(), seed);
@@ -100,7 +102,7 @@ OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& 
   for (int b = 0; b < resamples; ++b) {
     const TrainingData data = redrawn(objective.data(), sd, rng.get());
     const std::optional<Eigen::VectorXd> optimum =
-        resampled_optimum(objective, data, space, sense, constraints, settings);
+        resampled_optimum(fit, data, space, sense, constraints, settings);
     if (!optimum) {
       ++interval.infeasible;
       continue;

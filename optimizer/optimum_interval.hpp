@@ -61,9 +61,13 @@ Eigen::VectorXd observation_noise_variance(const Surrogate& model);
 /// infeasible, or whose refit or search fails, are counted and left out of the quantiles.
 /// Deterministic for a seed (GSL's Mersenne twister). Throws std::invalid_argument for fewer than
 /// 2 resamples, a level outside (0, 1), or settings optimise() rejects.
+/// `refit` fits each resample; empty: objective.refit (hyperparameters kept). A factory that
+/// re-estimates them (refit_anew, model_selection.hpp) lets the interval see their uncertainty,
+/// at the cost of a likelihood search per resample.
 OptimumInterval optimum_interval(const Surrogate& objective, const SearchSpace& space, Sense sense,
                                  const std::vector<Constraint>& constraints = {},
                                  const OptimiserSettings& settings = {}, int resamples = 200,
-                                 unsigned long seed = 1, double level = 0.95);
+                                 unsigned long seed = 1, double level = 0.95,
+                                 const SurrogateFactory& refit = {});
 
 }  // namespace dmls::optimizer

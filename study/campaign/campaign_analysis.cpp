@@ -66,6 +66,7 @@ std::string csv_text(const reports::CsvTable& table) {
 /// The number of bootstrap resamples of the optimum's interval: 200 resolve the 2.5 and 97.5 %
 /// quantiles to about a percent of the range and take seconds (optimum_interval.hpp).
 constexpr int kIntervalResamples = 200;
+constexpr double kIntervalLevel = 0.95;
 
 /// A value in the unit a person reads it in (mm, mm/s, W, ...).
 std::string in_display_unit(double si_value, const std::string& si_unit) {
@@ -124,7 +125,7 @@ nlohmann::json interval_json(const Plan& plan, const optimizer::OptimumInterval&
                          {"unit", unit_of(plan, i.name)}};
   }
   return {{"level", interval.level},
-          {"method", "parametric bootstrap of the objective's surrogate (hyperparameters kept)"},
+          {"method", "parametric bootstrap of the objective's surrogate, hyperparameters re-estimated"},
           {"resamples", interval.resamples},
           {"infeasible", interval.infeasible},
           {"variables", variables}};
@@ -137,9 +138,12 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
                                     const RunAddedPoints& run_added) {
   const CampaignProblem problem = make_problem(config, settings, plan, fits);
   const optimizer::OptimisationResult optimum = find_optimum(config, settings, problem);
+  const std::shared_ptr<const optimizer::Surrogate>& objective =
+      fits.find(*settings.objective)->model;
   const optimizer::OptimumInterval interval = optimizer::optimum_interval(
-      *fits.find(*settings.objective)->model, problem.space, settings.sense, problem.constraints,
-      settings.optimiser, kIntervalResamples, settings.optimiser.seed);
+      *objective, problem.space, settings.sense, problem.constraints, settings.optimiser,
+      kIntervalResamples, settings.optimiser.seed, kIntervalLevel,
+      optimizer::refit_anew(objective));
   report_optimum(settings, plan, optimum, interval);
   std::optional<int> verification;
   if (settings.verify) {

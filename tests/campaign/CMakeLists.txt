@@ -7,4 +7,5 @@ target_sources(dmls_tests PRIVATE
   test_refinement.cpp
   test_replicates.cpp
   test_hdf5_writer.cpp
+  test_hatched_strips.cpp
 )
