@@ -21,7 +21,7 @@ struct RegionHistory {
   double sintered = kNaN;
   double molten = kNaN;
   double time_above = kNaN;
-  double in_window = kNaN;  ///< of the interior tracks' surface: peak in [T_s, liquidus)
+  double in_window = kNaN;  ///< of the hatched surface: peak temperature in [T_s, liquidus)
 };
 
 /// Thermal history of the scanned region's particles at the end of the run.
@@ -41,7 +41,7 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
     sintered += p.peak_temperature[i] >= threshold ? 1 : 0;
     molten += (p.thermal_state[i] & engine::thermal_state::kMolten) ? 1 : 0;
     time += p.time_sintering[i];
-    if (!surface[i] || !simulation::in_hatched_strips(p.position[i], path, true)) continue;
+    if (!surface[i] || !simulation::in_hatched_strips(p.position[i], path)) continue;
     ++on_surface;
     in_window += p.peak_temperature[i] >= threshold && p.peak_temperature[i] < m.liquidus ? 1 : 0;
   }
@@ -75,8 +75,8 @@ const std::vector<ResponseSpec>& response_specs() {
       {"wall_time", "s", "elapsed time of the point's simulation"},
       // Last, so that the records of stores written before it keep their positions.
       {"sintering_window_fraction", "1",
-       "fraction of the interior tracks' surface particles whose peak temperature lies in the "
-       "sintering window [sintering temperature, liquidus)"},
+       "fraction of the hatched surface's particles whose peak temperature lies in the sintering "
+       "window [sintering temperature, liquidus)"},
   };
   return specs;
 }

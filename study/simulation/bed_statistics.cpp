@@ -49,16 +49,10 @@ TemperatureStatistics temperature_statistics(const engine::Particles& p,
   return statistics(p, [&](std::size_t i) { return in_region(p.position[i], region); });
 }
 
-bool in_hatched_strips(const engine::Vec3& x, const engine::ScanPath& path, bool interior) {
+bool in_hatched_strips(const engine::Vec3& x, const engine::ScanPath& path) {
   const double half = path.settings().hatch / 2;
-  const auto lines = std::count_if(path.segments().begin(), path.segments().end(),
-                                   [](const engine::ScanSegment& s) { return s.beam_on; });
-  const bool skip_edges = interior && lines >= 3;
-  long line = -1;
   for (const engine::ScanSegment& s : path.segments()) {
     if (!s.beam_on) continue;
-    ++line;
-    if (skip_edges && (line == 0 || line == lines - 1)) continue;
     const double dx = s.x1 - s.x0, dy = s.y1 - s.y0;
     const double length = std::hypot(dx, dy);
     if (!(length > 0.0)) continue;

@@ -28,14 +28,11 @@ TemperatureStatistics temperature_statistics(const engine::Particles& p,
                                              const engine::ScanRectangle& region);
 bool in_region(const engine::Vec3& x, const engine::ScanRectangle& region);
 /// Whether `x`, seen from above, lies in the hatch-wide strip of one of the beam-on lines of
-/// `path` — within half a hatch of the line across it and between its ends along it — leaving
-/// out the first and the last line's strips when `interior` and the path has three lines or
-/// more. The strips are what the scan covers; the scan rectangle is wider by what is left when as
-/// many whole strips as fit are placed (ScanPath's rule), a part no line heats, whose share of the
-/// rectangle jumps with the number of lines. The interior strips are the tracks with a neighbour
-/// on both sides, as nearly every track of a part many lines wide; the two edge tracks' share
-/// (2 of n) also jumps with the number of lines.
-bool in_hatched_strips(const engine::Vec3& x, const engine::ScanPath& path, bool interior);
+/// `path`: within half a hatch of the line across it and between its ends along it. The strips
+/// are what the scan covers; the scan rectangle is wider by what is left when as many whole
+/// strips as fit are placed (ScanPath's rule), a part no line heats, whose share of the rectangle
+/// jumps with the number of lines.
+bool in_hatched_strips(const engine::Vec3& x, const engine::ScanPath& path);
 /// Which particles form the top surface of the bed.
 std::vector<bool> surface_particles(const engine::Particles& p);
 /// Statistics of the particles of `region` for which `mask` is true.

@@ -19,20 +19,12 @@ dmls::engine::ScanPath four_lines() {
 
 TEST(HatchedStrips, CoverTheLinesStripsAndNotTheSlack) {
   const dmls::engine::ScanPath path = four_lines();
-  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.01e-3, 0.0}, path, false));
-  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.39e-3, 0.0}, path, false));
-  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.42e-3, 0.0}, path, false))
+  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.01e-3, 0.0}, path));
+  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.39e-3, 0.0}, path));
+  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.42e-3, 0.0}, path))
       << "the slack beyond the last strip";
-  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.55e-3, 0.15e-3, 0.0}, path, false))
+  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.55e-3, 0.15e-3, 0.0}, path))
       << "beyond the lines' ends";
-}
-
-TEST(HatchedStrips, InteriorLeavesOutTheFirstAndLastLines) {
-  const dmls::engine::ScanPath path = four_lines();
-  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.01e-3, 0.0}, path, true));
-  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.11e-3, 0.0}, path, true));
-  EXPECT_TRUE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.29e-3, 0.0}, path, true));
-  EXPECT_FALSE(dmls::simulation::in_hatched_strips(Vec3{0.25e-3, 0.31e-3, 0.0}, path, true));
 }
 
 }  // namespace
