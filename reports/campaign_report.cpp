@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 
 #include "reports/analysis_files.hpp"
@@ -74,17 +75,24 @@ void add_purpose(HtmlPage& page, const CampaignFiles& files, const ReportOptions
   page.heading("Purpose and inputs");
   page.paragraph(files.intent.description.empty() ? "The campaign file gives no description."
                                                   : files.intent.description);
-  int done = 0, failed = 0;
+  int done = 0, failed = 0, replicates = 1;
+  std::set<std::string> ids;
   for (std::size_t r = 0; r < files.results.rows(); ++r) {
     done += files.results.text(r, "status") == "done";
     failed += files.results.text(r, "status") == "failed";
+    ids.insert(files.results.text(r, "id"));
+    if (files.results.has_column("replicate")) {
+      replicates = std::max(replicates, static_cast<int>(files.results.number(r, "replicate")));
+    }
   }
   page.definitions({
       {"campaign", files.manifest.value("campaign", std::string())},
-      {"design", fmt::format("{}, {} points", files.manifest.value("method", std::string()),
-                             files.results.rows())},
-      {"points", fmt::format("{} done, {} failed, {} pending", done, failed,
-                             static_cast<int>(files.results.rows()) - done - failed)},
+      {"design", fmt::format("{}, {} points{}", files.manifest.value("method", std::string()),
+                             ids.size(),
+                             replicates > 1 ? fmt::format(", each on {} replicate beds", replicates)
+                                            : "")},
+      {"simulations", fmt::format("{} done, {} failed, {} pending", done, failed,
+                                  static_cast<int>(files.results.rows()) - done - failed)},
       {"objective", files.intent.objective
                         ? fmt::format("{} {}", files.intent.maximize ? "maximise" : "minimise",
                                       *files.intent.objective)
