@@ -113,6 +113,22 @@ TEST_F(CampaignScaling, MpiRanksGiveTheThreadedRunsDesignAndResponses) {
       << "the worker's files reach the store";
 }
 
+TEST_F(CampaignScaling, MpiRanksRunReplicatesAsTheThreadedRunDoes) {
+  if (!kWithMpi) GTEST_SKIP() << "built without MPI";
+  std::string text = tiny_campaign(3);
+  text.replace(text.find("seed = 3\n"), 9, "seed = 3\nreplicates = 2\n");
+  const fs::path file = write("tiny.toml", text);
+  const fs::path threaded = threaded_run(file);
+  const fs::path store = folder_ / "mpi";
+  const Outcome run = run_command(
+      mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() + " -o " + store.string(),
+      folder_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(results_without_wall_time(store), results_without_wall_time(threaded));
+  EXPECT_TRUE(fs::exists(store / "points" / "000003-r2" / "timeseries.csv"))
+      << "a replicate's files reach the store";
+}
+
 /// A process's state letter and parent, from /proc (state 0 when the process is gone).
 struct ProcessState {
   char state = 0;
