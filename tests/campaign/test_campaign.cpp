@@ -45,6 +45,57 @@ class Campaign : public ::testing::Test {
   }
   fs::path out() const { return folder_ / "out"; }
 
+  /// Runs the campaign `file` and kills it (SIGKILL) once `finished` records are written, while
+  /// others run; then resumes it and checks that no record finished before the kill was written
+  /// again and that all `total` records are done.
+  void kill_and_resume(const fs::path& file, std::size_t finished, std::size_t total) const {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const std::string output = (out()).string();
+      execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
+            output.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+    std::size_t written = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      written = 0;
+      if (fs::exists(out() / "points")) {
+        for (const auto& entry : fs::directory_iterator(out() / "points")) {
+          written += fs::exists(entry.path() / "result.json");
+        }
+      }
+      if (written >= finished) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_GE(written, finished) << "the campaign did not get far enough to be killed mid-way";
+    std::map<std::string, fs::file_time_type> before;
+    for (const auto& entry : fs::directory_iterator(out() / "points")) {
+      if (fs::exists(entry.path() / "result.json")) {
+        before[entry.path().filename()] = fs::last_write_time(entry.path() / "result.json");
+      }
+    }
+    ASSERT_LT(before.size(), total) << "every record finished before the kill";
+    const dmls::testing::Outcome resumed = run(file.string());
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    for (const auto& [name, time] : before) {
+      EXPECT_EQ(fs::last_write_time(out() / "points" / name / "result.json"), time)
+          << name << " was recomputed";
+    }
+    const auto results = csv(out() / "results.csv");
+    ASSERT_EQ(results.size(), total + 1);
+    for (std::size_t i = 1; i < results.size(); ++i) {
+      EXPECT_EQ(results[i][column(results[0], "status")], "done");
+    }
+    EXPECT_NE(resumed.err.find(std::to_string(before.size()) + " finished before"),
+              std::string::npos)
+        << resumed.err;
+  }
+
   fs::path folder_;
 };
 
@@ -138,52 +189,7 @@ TEST_F(Campaign, ABedWithoutPowderStopsTheCampaignBeforeItsPoints) {
 }
 
 TEST_F(Campaign, ResumesAfterAKilledRunWithoutRedoingFinishedPoints) {
-  const fs::path file = write(tiny_campaign(10, "", "20 ms"));
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const std::string output = (out()).string();
-    execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
-          output.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Kill it once a few points have finished, while others run.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  std::size_t finished = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    finished = 0;
-    if (fs::exists(out() / "points")) {
-      for (const auto& entry : fs::directory_iterator(out() / "points")) {
-        finished += fs::exists(entry.path() / "result.json");
-      }
-    }
-    if (finished >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_GE(finished, 3u) << "the campaign did not get far enough to be killed mid-way";
-  std::map<std::string, fs::file_time_type> before;
-  for (const auto& entry : fs::directory_iterator(out() / "points")) {
-    if (fs::exists(entry.path() / "result.json")) {
-      before[entry.path().filename()] = fs::last_write_time(entry.path() / "result.json");
-    }
-  }
-  ASSERT_LT(before.size(), 10u) << "every point finished before the kill";
-  const dmls::testing::Outcome resumed = run(file.string());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  for (const auto& [name, time] : before) {
-    EXPECT_EQ(fs::last_write_time(out() / "points" / name / "result.json"), time)
-        << name << " was recomputed";
-  }
-  const auto results = csv(out() / "results.csv");
-  ASSERT_EQ(results.size(), 11u);
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    EXPECT_EQ(results[i][column(results[0], "status")], "done");
-  }
-  EXPECT_NE(resumed.err.find(std::to_string(before.size()) + " finished before"), std::string::npos)
-      << resumed.err;
+  kill_and_resume(write(tiny_campaign(10, "", "20 ms")), 3, 10);
 }
 
 TEST_F(Campaign, RefusesADirectoryOfAnotherCampaignOrChangedInputs) {
@@ -249,51 +255,7 @@ TEST_F(Campaign, ReplicatesRunEveryPointOnEachReplicateBedAndSummariseThem) {
 }
 
 TEST_F(Campaign, AReplicatedCampaignResumedAfterAKillLosesNoRecord) {
-  const fs::path file = write(replicated(tiny_campaign(4, "", "20 ms"), 3));
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const std::string output = (out()).string();
-    execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
-          output.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  std::size_t finished = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    finished = 0;
-    if (fs::exists(out() / "points")) {
-      for (const auto& entry : fs::directory_iterator(out() / "points")) {
-        finished += fs::exists(entry.path() / "result.json");
-      }
-    }
-    if (finished >= 4) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(child, SIGKILL);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_GE(finished, 4u) << "the campaign did not get far enough to be killed mid-way";
-  std::map<std::string, fs::file_time_type> before;
-  for (const auto& entry : fs::directory_iterator(out() / "points")) {
-    if (fs::exists(entry.path() / "result.json")) {
-      before[entry.path().filename()] = fs::last_write_time(entry.path() / "result.json");
-    }
-  }
-  ASSERT_LT(before.size(), 12u) << "every record finished before the kill";
-  const dmls::testing::Outcome resumed = run(file.string());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  for (const auto& [name, time] : before) {
-    EXPECT_EQ(fs::last_write_time(out() / "points" / name / "result.json"), time)
-        << name << " was recomputed";
-  }
-  const auto results = csv(out() / "results.csv");
-  ASSERT_EQ(results.size(), 13u) << "4 points x 3 replicates";
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    EXPECT_EQ(results[i][column(results[0], "status")], "done");
-  }
-  EXPECT_NE(resumed.err.find(std::to_string(before.size()) + " finished before"), std::string::npos)
-      << resumed.err;
+  kill_and_resume(write(replicated(tiny_campaign(4, "", "20 ms"), 3)), 4, 12);
 }
 
 TEST_F(Campaign, TooFewScanLinesAreAWarningAtTheHatchFactorsLine) {

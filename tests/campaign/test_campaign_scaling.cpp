@@ -91,14 +91,19 @@ std::string mpirun(int ranks) {
          std::to_string(ranks) + " ";
 }
 
+/// The campaign `file` on three MPI ranks (two workers), one thread each, into `store`.
+Outcome run_on_three_ranks(const fs::path& file, const fs::path& store) {
+  return run_command(
+      mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() + " -o " + store.string(),
+      store.parent_path());
+}
+
 TEST_F(CampaignScaling, MpiRanksGiveTheThreadedRunsDesignAndResponses) {
   if (!kWithMpi) GTEST_SKIP() << "built without MPI";
   const fs::path file = write("tiny.toml", tiny_campaign(4, kRestitutionLevels));
   const fs::path threaded = threaded_run(file);
   const fs::path store = folder_ / "mpi";
-  const Outcome run = run_command(
-      mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() + " -o " + store.string(),
-      folder_);
+  const Outcome run = run_on_three_ranks(file, store);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("on 2 worker rank(s)"), std::string::npos) << run.err;
   EXPECT_EQ(dmls::testing::slurp(store / "design.csv"),
@@ -120,9 +125,7 @@ TEST_F(CampaignScaling, MpiRanksRunReplicatesAsTheThreadedRunDoes) {
   const fs::path file = write("tiny.toml", text);
   const fs::path threaded = threaded_run(file);
   const fs::path store = folder_ / "mpi";
-  const Outcome run = run_command(
-      mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() + " -o " + store.string(),
-      folder_);
+  const Outcome run = run_on_three_ranks(file, store);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(results_without_wall_time(store), results_without_wall_time(threaded));
   EXPECT_TRUE(fs::exists(store / "points" / "000003-r2" / "timeseries.csv"))
