@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <set>
 #include <cmath>
+#include <set>
 
 #include "reports/analysis_files.hpp"
 #include "reports/campaign_files.hpp"
@@ -87,10 +87,9 @@ void add_purpose(HtmlPage& page, const CampaignFiles& files, const ReportOptions
   }
   page.definitions({
       {"campaign", files.manifest.value("campaign", std::string())},
-      {"design", fmt::format("{}, {} points{}", files.manifest.value("method", std::string()),
-                             ids.size(),
-                             replicates > 1 ? fmt::format(", each on {} replicate beds", replicates)
-                                            : "")},
+      {"design",
+       fmt::format("{}, {} points{}", files.manifest.value("method", std::string()), ids.size(),
+                   replicates > 1 ? fmt::format(", each on {} replicate beds", replicates) : "")},
       {"simulations", fmt::format("{} done, {} failed, {} pending", done, failed,
                                   static_cast<int>(files.results.rows()) - done - failed)},
       {"objective", files.intent.objective

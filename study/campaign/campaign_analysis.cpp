@@ -88,8 +88,8 @@ void report_optimum(const AnalysisSettings& settings, const Plan& plan,
   std::string where;
   for (const optimizer::VariableResult& v : optimum.variables) {
     const std::string unit = unit_of(plan, v.name);
-    where += fmt::format("{}{} = {}", where.empty() ? "" : ", ", v.name,
-                         in_display_unit(v.value, unit));
+    where +=
+        fmt::format("{}{} = {}", where.empty() ? "" : ", ", v.name, in_display_unit(v.value, unit));
     for (const optimizer::VariableInterval& i : interval.variables) {
       if (i.name != v.name || !std::isfinite(i.low)) continue;
       const reports::DisplayUnit shown = reports::display_unit(unit);
@@ -109,41 +109,44 @@ void report_optimum(const AnalysisSettings& settings, const Plan& plan,
   }
   for (const optimizer::VariableResult& v : optimum.variables) {
     if (v.bound == optimizer::BoundStatus::interior) continue;
-    spdlog::warn("the optimum lies on the {} bound of {}: the best setting may lie beyond the "
-                 "design's range; widen the range",
-                 optimizer::to_string(v.bound), v.name);
+    spdlog::warn(
+        "the optimum lies on the {} bound of {}: the best setting may lie beyond the "
+        "design's range; widen the range",
+        optimizer::to_string(v.bound), v.name);
   }
 }
 
 nlohmann::json interval_json(const Plan& plan, const optimizer::OptimumInterval& interval) {
   nlohmann::json variables = nlohmann::json::object();
-  const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
   for (const optimizer::VariableInterval& i : interval.variables) {
     variables[i.name] = {{"low", finite(i.low)},
                          {"median", finite(i.median)},
                          {"high", finite(i.high)},
                          {"unit", unit_of(plan, i.name)}};
   }
-  return {{"level", interval.level},
-          {"method", "parametric bootstrap of the objective's surrogate, hyperparameters re-estimated"},
-          {"resamples", interval.resamples},
-          {"infeasible", interval.infeasible},
-          {"variables", variables}};
+  return {
+      {"level", interval.level},
+      {"method", "parametric bootstrap of the objective's surrogate, hyperparameters re-estimated"},
+      {"resamples", interval.resamples},
+      {"infeasible", interval.infeasible},
+      {"variables", variables}};
 }
 
 /// Returns the optimum (every factor), through which the surrogate tables are drawn.
 Eigen::VectorXd optimise_and_verify(const config::Config& config, const AnalysisSettings& settings,
-                                    Plan& plan, const Records& records,
-                                    const CampaignStore& store, const ResponseFits& fits,
-                                    const RunAddedPoints& run_added) {
+                                    Plan& plan, const Records& records, const CampaignStore& store,
+                                    const ResponseFits& fits, const RunAddedPoints& run_added) {
   const CampaignProblem problem = make_problem(config, settings, plan, fits);
   const optimizer::OptimisationResult optimum = find_optimum(config, settings, problem);
   const std::shared_ptr<const optimizer::Surrogate>& objective =
       fits.find(*settings.objective)->model;
-  const optimizer::OptimumInterval interval = optimizer::optimum_interval(
-      *objective, problem.space, settings.sense, problem.constraints, settings.optimiser,
-      kIntervalResamples, settings.optimiser.seed, kIntervalLevel,
-      optimizer::refit_anew(objective));
+  const optimizer::OptimumInterval interval =
+      optimizer::optimum_interval(*objective, problem.space, settings.sense, problem.constraints,
+                                  settings.optimiser, kIntervalResamples, settings.optimiser.seed,
+                                  kIntervalLevel, optimizer::refit_anew(objective));
   report_optimum(settings, plan, optimum, interval);
   std::optional<int> verification;
   if (settings.verify) {
@@ -155,7 +158,8 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
       run_added(*verification, 1);
     }
   }
-  nlohmann::json record = optimum_json(config, settings, plan, fits, optimum, verification, records);
+  nlohmann::json record =
+      optimum_json(config, settings, plan, fits, optimum, verification, records);
   record["interval"] = interval_json(plan, interval);
   if (verification && record["verification"].contains("comparison")) {
     const auto& objective = record["verification"]["comparison"][*settings.objective];
@@ -171,15 +175,16 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
   if (record.contains("better_point_run")) {
     const auto& better = record["better_point_run"];
     const bool significant = better["significant"].get<bool>();
-    spdlog::log(significant || better["p_value"].is_null() ? spdlog::level::warn
-                                                           : spdlog::level::info,"point {} already run is better than the verified optimum: {} {:.6g} against "
-                 "{:.6g}{}",
-                 better["id"].get<int>(), *settings.objective, better["mean"].get<double>(),
-                 better["verification_mean"].get<double>(),
-                 better["p_value"].is_null()
-                     ? " (no replicates: its significance is unknown)"
-                     : fmt::format(" (one-sided p = {:.3g}: {})", better["p_value"].get<double>(),
-                                   significant ? "significant" : "within the noise"));
+    spdlog::log(
+        significant || better["p_value"].is_null() ? spdlog::level::warn : spdlog::level::info,
+        "point {} already run is better than the verified optimum: {} {:.6g} against "
+        "{:.6g}{}",
+        better["id"].get<int>(), *settings.objective, better["mean"].get<double>(),
+        better["verification_mean"].get<double>(),
+        better["p_value"].is_null()
+            ? " (no replicates: its significance is unknown)"
+            : fmt::format(" (one-sided p = {:.3g}: {})", better["p_value"].get<double>(),
+                          significant ? "significant" : "within the noise"));
   }
   store.write_file("optimum.json", record.dump(1) + "\n");
   return optimum.point;

@@ -171,10 +171,9 @@ Eigen::VectorXd verification_point(const Plan& plan, const optimizer::Optimisati
 }
 
 nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings& settings,
-                            const Plan& plan,
-                            const ResponseFits& fits, const optimizer::OptimisationResult& optimum,
-                            std::optional<int> verification,
-                            const Records& records) {
+                            const Plan& plan, const ResponseFits& fits,
+                            const optimizer::OptimisationResult& optimum,
+                            std::optional<int> verification, const Records& records) {
   nlohmann::json record = optimizer::to_json(optimum);
   record["objective_response"] = {
       {"name", *settings.objective},
@@ -200,7 +199,8 @@ nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings
   if (verification) {
     record["verification"] = verification_json(settings, fits, verification_point(plan, optimum),
                                                *verification, records);
-    if (const auto better = better_point_run(config, settings, plan, fits, *verification, records)) {
+    if (const auto better =
+            better_point_run(config, settings, plan, fits, *verification, records)) {
       record["better_point_run"] = *better;
     }
   }

@@ -46,9 +46,8 @@ Eigen::VectorXd verification_point(const Plan& plan, const optimizer::Optimisati
 /// verification point (id) has run, the simulated values (the mean of its replicates) against
 /// the predictions, and a point already run that is better than it (better_point.hpp).
 nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings& settings,
-                            const Plan& plan,
-                            const ResponseFits& fits, const optimizer::OptimisationResult& optimum,
-                            std::optional<int> verification,
-                            const Records& records);
+                            const Plan& plan, const ResponseFits& fits,
+                            const optimizer::OptimisationResult& optimum,
+                            std::optional<int> verification, const Records& records);
 
 }  // namespace dmls::campaign

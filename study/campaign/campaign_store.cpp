@@ -153,8 +153,8 @@ CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config:
   } else if (fs::exists(directory_) && restart) {
     for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
     for (const char* name :
-         {"results.csv", "design.csv", "points.csv", "campaign.h5", "manifest.json", "surrogate.json",
-          "optimum.json", "sensitivity.csv", "main_effects.csv"}) {
+         {"results.csv", "design.csv", "points.csv", "campaign.h5", "manifest.json",
+          "surrogate.json", "optimum.json", "sensitivity.csv", "main_effects.csv"}) {
       fs::remove(directory_ / name);
     }
   } else if (fs::exists(directory_) && !fs::is_empty(directory_) &&
@@ -339,8 +339,7 @@ reports::CsvTable results_table(const Plan& plan, const config::Config& config,
     for (int replicate = 1; replicate <= replicates; ++replicate) {
       std::vector<reports::CsvCell> row =
           point_cells(plan, i, replicates > 1 ? std::optional<int>(replicate) : std::nullopt);
-      const PointRecord* found =
-          find_record(records, {static_cast<int>(i) + 1, replicate});
+      const PointRecord* found = find_record(records, {static_cast<int>(i) + 1, replicate});
       row.push_back(found == nullptr ? "pending" : found->ok ? "done" : "failed");
       for (const std::size_t k : selection.kept()) {
         const bool has = found != nullptr && k < found->responses.size();

@@ -107,8 +107,7 @@ class CampaignStore {
   /// Rewrites design.csv, results.csv and campaign.h5 from the records, and copies the analysis
   /// outputs present in the store (surrogate.json, optimum.json, sensitivity.csv,
   /// main_effects.csv) into campaign.h5.
-  void write_tables(const Plan& plan, const config::Config& config,
-                    const Records& records) const;
+  void write_tables(const Plan& plan, const config::Config& config, const Records& records) const;
 
  private:
   std::filesystem::path directory_;

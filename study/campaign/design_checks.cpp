@@ -44,30 +44,26 @@ void scan_line_warning(const config::Config& c, const Plan& plan,
   long fewest = -1;
   double threshold = hatch_max;  // the hatch above which a layer has fewer than the minimum
   for (int layer = 1; layer <= layers; ++layer) {
-    const double angle =
-        c.real("laser.hatch_angle") + (layer - 1) * c.real("laser.layer_rotation");
+    const double angle = c.real("laser.hatch_angle") + (layer - 1) * c.real("laser.layer_rotation");
     const long lines = scan_lines(length, width, hatch_max, angle);
     fewest = fewest < 0 ? lines : std::min(fewest, lines);
-    const double across =
-        std::abs(length * std::sin(angle)) + std::abs(width * std::cos(angle));
+    const double across = std::abs(length * std::sin(angle)) + std::abs(width * std::cos(angle));
     threshold = std::min(threshold, across / kMinimumScanLines);
   }
   if (fewest >= kMinimumScanLines) return;
   const std::size_t entry = factor_entry(plan, "laser.hatch");
   const std::string key =
       entry == 0 ? std::string("laser.hatch") : config::entry_key("design.factor", entry, "max");
-  const std::string range =
-      entry == 0 || threshold <= hatch_min
-          ? std::string("at every point")
-          : fmt::format("for laser.hatch from {:.4g} to {:.4g} mm", threshold * 1e3,
-                        hatch_max * 1e3);
+  const std::string range = entry == 0 || threshold <= hatch_min
+                                ? std::string("at every point")
+                                : fmt::format("for laser.hatch from {:.4g} to {:.4g} mm",
+                                              threshold * 1e3, hatch_max * 1e3);
   out.push_back(diagnostic_at(
       c, key,
       fmt::format("the {:.4g} x {:.4g} mm scan rectangle holds {} scan line(s) per layer at a "
                   "hatch of {:.4g} mm, fewer than {} {}: the hatch then moves only one line or "
                   "two; widen the bed or the scan area (laser.margin), or lower the hatch range",
-                  length * 1e3, width * 1e3, fewest, hatch_max * 1e3, kMinimumScanLines,
-                  range)));
+                  length * 1e3, width * 1e3, fewest, hatch_max * 1e3, kMinimumScanLines, range)));
 }
 
 /// Responses the campaign uses (objective, constraints, named surrogates) that the source
@@ -80,8 +76,7 @@ void clamped_response_warning(const config::Config& c, std::vector<config::Diagn
     uses.push_back(config::entry_key("optimize.constraint", i, "response"));
   }
   for (const char* spread : {"temperature_cv", "temperature_std"}) {
-    if (c.optional_text("optimize.objective") != spread ||
-        c.text("optimize.sense") != "minimize") {
+    if (c.optional_text("optimize.objective") != spread || c.text("optimize.sense") != "minimize") {
       continue;
     }
     out.push_back(diagnostic_at(
@@ -106,7 +101,8 @@ void clamped_response_warning(const config::Config& c, std::vector<config::Diagn
 }  // namespace
 
 long scan_lines(double area_length, double area_width, double hatch, double angle) {
-  const double across = std::abs(area_length * std::sin(angle)) + std::abs(area_width * std::cos(angle));
+  const double across =
+      std::abs(area_length * std::sin(angle)) + std::abs(area_width * std::cos(angle));
   return static_cast<long>(std::floor(across / hatch + kFitTolerance));
 }
 

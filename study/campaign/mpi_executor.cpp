@@ -138,8 +138,7 @@ void MpiExecutor::dispatch(const std::string& kind, std::deque<Attempt>& queue) 
 void MpiExecutor::lost(const std::string& kind, const Attempt& attempt, int rank,
                        const std::string& reason, std::deque<Attempt>& queue,
                        const ResultHandler& handle) {
-  const std::string what =
-      kind == "bed" ? "bed " + attempt.job.bed : describe(attempt.job.key());
+  const std::string what = kind == "bed" ? "bed " + attempt.job.bed : describe(attempt.job.key());
   if (attempt.tries < kMaximumTries) {
     spdlog::warn("{} on rank {}: {}; re-queued", what, rank, reason);
     queue.push_back(attempt);

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <optional>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "campaign/campaign_store.hpp"

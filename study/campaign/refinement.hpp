@@ -23,8 +23,7 @@ namespace dmls::campaign {
 /// `response` (an index into response_specs()): their simulation failed, or it finished without
 /// a finite value of that response. Verification points count too: a simulation that failed
 /// there would fail as a refinement point.
-Eigen::MatrixXd failed_points(const Plan& plan, const Records& records,
-                              std::size_t response);
+Eigen::MatrixXd failed_points(const Plan& plan, const Records& records, std::size_t response);
 
 /// The next batch (rows, every factor, factor units), or nullopt when the improvement ran out.
 /// Nothing is proposed within the EGO failure radius of a point of `failed` (failed_points).

@@ -149,8 +149,7 @@ std::optional<optimizer::AnovaTest> replicate_anova(const std::vector<PointSprea
 NoiseVerdict noise_verdict(const optimizer::Surrogate& model,
                            const std::vector<PointSpread>& points) {
   NoiseVerdict v{optimizer::noise_summary(model), replicate_anova(points)};
-  v.distinguishable =
-      v.anova ? v.anova->p_value < kEffectLevel : v.summary.distinguishable;
+  v.distinguishable = v.anova ? v.anova->p_value < kEffectLevel : v.summary.distinguishable;
   return v;
 }
 
@@ -158,8 +157,8 @@ std::string describe_noise(const std::string& response, const std::string& si_un
                            const NoiseVerdict& v) {
   const std::string unit = si_unit == "1" ? "" : " " + si_unit;
   const std::string test =
-      v.anova ? fmt::format("one-way ANOVA over the replicates: F = {:.3g}, p = {:.3g}",
-                            v.anova->f, v.anova->p_value)
+      v.anova ? fmt::format("one-way ANOVA over the replicates: F = {:.3g}, p = {:.3g}", v.anova->f,
+                            v.anova->p_value)
               : fmt::format("model noise sd {:.3g}{} per run", v.summary.noise_sd, unit);
   if (v.distinguishable) {
     return fmt::format("{}: factor effect sd {:.3g}{} against noise sd {:.3g}{} per run ({})",
@@ -185,10 +184,10 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
     if (record.ok && !verification) add(fits.used, key.point);
   }
   if (fits.used.empty()) {
-    throw std::runtime_error(fmt::format(
-        "all {} simulations failed, so no surrogate can be fitted; the error column of "
-        "results.csv says why (fix the inputs, or narrow the factors' bounds)",
-        records.size()));
+    throw std::runtime_error(
+        fmt::format("all {} simulations failed, so no surrogate can be fitted; the error column of "
+                    "results.csv says why (fix the inputs, or narrow the factors' bounds)",
+                    records.size()));
   }
   const std::vector<std::string> required = required_responses(settings, plan, config);
   const std::vector<std::string> derived = derived_names(config, plan);

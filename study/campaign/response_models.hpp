@@ -7,9 +7,9 @@
 // that cannot be fitted — constant, too few points — are skipped with their reason.
 
 #include <map>
-#include <optional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 

@@ -25,7 +25,8 @@ struct RegionHistory {
 };
 
 /// Thermal history of the scanned region's particles at the end of the run.
-RegionHistory region_history(const simulation::SimulationResult& r, const engine::LaserSpec& laser) {
+RegionHistory region_history(const simulation::SimulationResult& r,
+                             const engine::LaserSpec& laser) {
   const engine::Particles& p = r.particles;
   const engine::Material& m = r.spec.materials[static_cast<std::size_t>(r.spec.powder.material)];
   const double threshold = std::isnan(r.spec.thermal.sintering_temperature)
@@ -47,9 +48,9 @@ RegionHistory region_history(const simulation::SimulationResult& r, const engine
   }
   if (count == 0) return {};
   const double n = static_cast<double>(count);
-  return {static_cast<double>(sintered) / n, static_cast<double>(molten) / n, time / n,
-          on_surface == 0 ? kNaN
-                          : static_cast<double>(in_window) / static_cast<double>(on_surface)};
+  return {
+      static_cast<double>(sintered) / n, static_cast<double>(molten) / n, time / n,
+      on_surface == 0 ? kNaN : static_cast<double>(in_window) / static_cast<double>(on_surface)};
 }
 
 }  // namespace
@@ -66,7 +67,8 @@ const std::vector<ResponseSpec>& response_specs() {
        "half the range of the scanned surface's temperature binned by phase across the hatch"},
       {"sintered_fraction", "1",
        "fraction of the scanned region's particles that reached the sintering temperature"},
-      {"molten_fraction", "1", "fraction of the scanned region's particles that reached the liquidus"},
+      {"molten_fraction", "1",
+       "fraction of the scanned region's particles that reached the liquidus"},
       {"time_above_sintering", "s",
        "mean time the scanned region's particles spent at or above the sintering temperature"},
       {"absorbed_energy", "J", "energy put into the bed by the laser (absorbed or imposed)"},
@@ -97,7 +99,8 @@ std::vector<double> compute_responses(const simulation::SimulationResult& r) {
   for (const simulation::TimeSeriesRow& row : r.rows) {
     peak_mean = std::isnan(peak_mean) ? row.bed.mean : std::max(peak_mean, row.bed.mean);
   }
-  for (const double t : r.particles.peak_temperature) peak = std::isnan(peak) ? t : std::max(peak, t);
+  for (const double t : r.particles.peak_temperature)
+    peak = std::isnan(peak) ? t : std::max(peak, t);
   const engine::LaserSpec* laser = first_laser(r.spec);
   const bool lasered = laser != nullptr && r.after_laser.has_value();
   const RegionHistory history = laser ? region_history(r, *laser) : RegionHistory{};

@@ -271,8 +271,7 @@ TEST_F(Campaign, TooFewScanLinesAreAWarningAtTheHatchFactorsLine) {
   const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
   const std::string expected = fmt::format("tiny.toml:{}:7: warning: design.factor[3].max:", line);
   EXPECT_NE(checked.out.find(expected), std::string::npos) << checked.out;
-  EXPECT_NE(checked.out.find("fewer than 3 for laser.hatch from 0.06 to 0.1 mm"),
-            std::string::npos)
+  EXPECT_NE(checked.out.find("fewer than 3 for laser.hatch from 0.06 to 0.1 mm"), std::string::npos)
       << checked.out;
   const dmls::testing::Outcome dry = run(file.string() + " --dry-run");
   EXPECT_NE(dry.out.find(expected), std::string::npos) << dry.out;

@@ -102,7 +102,7 @@ TEST(PointMeans, NoiseOfMeansIsModeratedTowardsARobustCommonVariance) {
 TEST(PointMeans, OneWildPointDoesNotSetEveryPointsNoise) {
   std::vector<ReplicateSpread> spreads;
   for (int i = 0; i < 5; ++i) spreads.push_back(spread_of({-1.0, 0.0, 1.0}));  // s² = 1
-  spreads.push_back(spread_of({-100.0, 0.0, 100.0}));                         // s² = 10⁴
+  spreads.push_back(spread_of({-100.0, 0.0, 100.0}));                          // s² = 10⁴
   const double pooled = (5 * 2 * 1.0 + 2 * 1e4) / 12.0;  // 1667: what a mean of s² gives
   const double prior = prior_variance(spreads);
   EXPECT_LT(prior, 15.0) << "pooled mean of s² " << pooled;
