@@ -182,8 +182,8 @@ std::vector<std::string> split(const std::string& line) {
 /// design.points: a CSV file with a header naming the factors' keys and one point per row, in
 /// the keys' SI units.
 Eigen::MatrixXd read_points(const Config& c, const std::vector<Factor>& factors) {
-  const std::filesystem::path file =
-      std::filesystem::path(c.source_file()).parent_path() / c.text("design.points");
+  // The loader resolved the path against the campaign file's folder.
+  const std::filesystem::path file = c.text("design.points");
   std::ifstream in(file);
   if (!in) reject_at(c, "design.points", fmt::format("cannot read {}", file.string()));
   std::string line;

@@ -145,9 +145,8 @@ int check_command(const Arguments& args) {
 /// out/<input file name without extension>.
 std::filesystem::path output_directory(const Arguments& args, const config::Config& config) {
   if (!args.output.empty()) return args.output;
-  if (auto dir = config.optional_text("output.directory")) {
-    return std::filesystem::path(config.source_file()).parent_path() / *dir;
-  }
+  // The loader resolved output.directory against the input file's folder.
+  if (auto dir = config.optional_text("output.directory")) return *dir;
   return std::filesystem::path("out") / std::filesystem::path(args.input).stem();
 }
 

@@ -185,6 +185,29 @@ class Rules {
   }
 
   void design() {
+    // The store is out/<campaign.name>: a name must stay one folder below the output root.
+    if (const auto name = config_.optional_text("campaign.name")) {
+      const bool plain =
+          !name->empty() && name->front() != '.' &&
+          std::all_of(name->begin(), name->end(), [](unsigned char ch) {
+            return std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.';
+          });
+      if (!plain) {
+        fail("campaign.name", "",
+             fmt::format("'{}' is not a plain folder name: use letters, digits, '-', '_' and "
+                         "'.' (not first), so that the store stays inside the output folder",
+                         *name));
+      }
+    }
+    const double levels = static_cast<double>(config_.integer("design.levels"));
+    const double factors = static_cast<double>(config_.entries("design.factor"));
+    if (config_.text("design.method") == "factorial" &&
+        std::pow(levels, factors) > kMaximumDesignPoints) {
+      fail("design.levels", "",
+           fmt::format("{} levels of {} factors make {:.3g} points, more than the {} a design may "
+                       "hold",
+                       levels, factors, std::pow(levels, factors), kMaximumDesignPoints));
+    }
     std::set<std::string> names;
     for (std::size_t i = 1; i <= config_.entries("design.factor"); ++i) {
       const std::string key = entry_key("design.factor", i, "key");

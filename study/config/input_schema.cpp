@@ -497,7 +497,7 @@ std::vector<KeySpec> campaign_keys() {
           .doc("how design points are drawn"),
       key("design.samples")
           .integer()
-          .at_least(1)
+          .range(1, kMaximumDesignPoints)
           .fallback(std::int64_t{8})
           .doc("number of design points (lhs, sobol)"),
       key("design.levels")

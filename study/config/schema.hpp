@@ -112,6 +112,11 @@ class Schema {
 /// The schema of dmls-study's simulation and campaign files.
 const Schema& input_schema();
 
+/// The most points a design may hold (design.samples' range; a factorial's levels^factors): a
+/// bound that keeps a mistyped count from filling the memory, far above any campaign of
+/// simulations that take seconds each.
+inline constexpr double kMaximumDesignPoints = 1e5;
+
 /// The candidate closest to a misspelt `name`, within a third of the length of its last dotted
 /// part (at least one edit); empty when none is that close.
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);

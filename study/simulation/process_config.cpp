@@ -241,7 +241,7 @@ ProcessSetup process_setup(const Config& c) {
   if (auto t = c.optional_real("output.snapshot_interval")) spec.snapshot_interval = *t;
   setup.time_step = mechanics_step(c, spec);
   if (auto file = c.optional_text("powder.file")) {
-    const std::filesystem::path path = std::filesystem::path(c.source_file()).parent_path() / *file;
+    const std::filesystem::path path = *file;  // the loader resolved it against the input's folder
     try {
       setup.initial_particles = engine::read_particle_csv(
           path, {spec.materials[0].density, spec.powder.initial_temperature, 0});

@@ -283,6 +283,41 @@ TEST_F(Campaign, TooFewScanLinesAreAWarningAtTheHatchFactorsLine) {
   EXPECT_EQ(quiet.out.find("warning"), std::string::npos) << quiet.out;
 }
 
+TEST_F(Campaign, DesignSizeAndStoreNameAreBoundedAtTheirLines) {
+  const auto refused = [&](const std::string& text, const std::string& expected) {
+    const dmls::testing::Outcome result = run(write(text).string());
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find(expected), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(out())) << "nothing is written for a refused campaign";
+  };
+  std::string wrapped = tiny_campaign(4);
+  // 2^32 + 2 became 2 points through a 32-bit cast.
+  wrapped.replace(wrapped.find("samples = 4"), 11, "samples = 4294967298");
+  refused(wrapped, "tiny.toml:36:11: error: design.samples: 4294967298 is outside the allowed "
+                   "range [1, 100000]");
+  std::string escaping = tiny_campaign(4);
+  escaping.replace(escaping.find("name = \"tiny\""), 13, "name = \"../../escape\"");
+  refused(escaping, "tiny.toml:2:8: error: campaign.name: '../../escape' is not a plain folder");
+  std::string factorial = tiny_campaign(4);
+  factorial.replace(factorial.find("method = \"lhs\""), 14, "method = \"factorial\"\nlevels = 400");
+  refused(factorial, "error: design.levels: 400 levels of 2 factors make 1.6e+05 points");
+}
+
+TEST_F(Campaign, AnInputInAnotherFolderFindsTheFilesItNames) {
+  // The paths of an input are relative to its own folder, resolved once: run from the parent
+  // folder as sub/list.toml, design.points = "points.csv" is sub/points.csv (it was read as
+  // sub/sub/points.csv).
+  fs::create_directories(folder_ / "sub");
+  std::ofstream(folder_ / "sub" / "points.csv") << "laser.power,laser.speed\n150,0.9\n250,0.85\n";
+  std::string text = tiny_campaign(4);
+  text.replace(text.find("method = \"lhs\""), 14, "method = \"list\"\npoints = \"points.csv\"");
+  std::ofstream(folder_ / "sub" / "list.toml") << text;
+  const dmls::testing::Outcome dry = dmls::testing::run_command(
+      "cd " + folder_.string() + " && " + DMLS_EXECUTABLE + " sub/list.toml --dry-run", folder_);
+  EXPECT_EQ(dry.exit_code, 0) << dry.err;
+  EXPECT_NE(dry.out.find("list design, 2 points"), std::string::npos) << dry.out;
+}
+
 TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
   const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
