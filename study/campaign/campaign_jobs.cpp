@@ -33,6 +33,7 @@ std::string describe_error(const std::exception& error) {
 simulation::BedStart make_job_bed(const config::Config& point, const fs::path& directory,
                                   int threads, const simulation::ProgressLine& progress) {
   omp_set_num_threads(threads);
+  fs::remove_all(directory);  // what an interrupted attempt left (a half-written snapshot file)
   return simulation::make_bed(point, directory, progress);
 }
 

@@ -63,11 +63,23 @@ const std::vector<std::string>& time_series_columns() {
   return names;
 }
 
+namespace {
+
+/// `file` with whatever an earlier run left there removed: a run's outputs replace, never extend,
+/// an earlier run's (the snapshot writer appends to an existing file, and a truncated one from a
+/// killed run cannot even be opened).
+std::filesystem::path without_old(std::filesystem::path file) {
+  std::filesystem::remove(file);
+  return file;
+}
+
+}  // namespace
+
 SimulationOutput::SimulationOutput(std::filesystem::path directory, engine::ScanRectangle area)
     : directory_(std::move(directory)),
       scan_area_(area),
       csv_(open_csv(directory_ / "timeseries.csv")),
-      snapshots_(directory_ / "snapshots.h5") {
+      snapshots_(without_old(directory_ / "snapshots.h5")) {
   for (std::size_t k = 0; k < time_series_columns().size(); ++k) {
     csv_ << (k ? "," : "") << time_series_columns()[k];
   }

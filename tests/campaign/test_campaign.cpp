@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "campaign/tiny_campaign.hpp"
+#include "engine/io/snapshot_hdf5.hpp"
 #include "support/executable.hpp"
 
 namespace {
@@ -316,6 +317,37 @@ TEST_F(Campaign, AnInputInAnotherFolderFindsTheFilesItNames) {
       "cd " + folder_.string() + " && " + DMLS_EXECUTABLE + " sub/list.toml --dry-run", folder_);
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
   EXPECT_NE(dry.out.find("list design, 2 points"), std::string::npos) << dry.out;
+}
+
+TEST_F(Campaign, AnInterruptedBedIsPouredAgain) {
+  const fs::path file = write(tiny_campaign(2));
+  ASSERT_EQ(run(file.string()).exit_code, 0);
+  // What a kill during the pour leaves: no marker, no bed.h5, a truncated snapshot file; and
+  // points that have yet to run.
+  const fs::path bed = fs::directory_iterator(out() / "beds")->path();
+  fs::remove(bed / "position.json");
+  fs::remove(bed / "bed.h5");
+  ASSERT_TRUE(fs::exists(bed / "snapshots.h5"));
+  fs::resize_file(bed / "snapshots.h5", 100);
+  fs::remove_all(out() / "points");
+  const dmls::testing::Outcome again = run(file.string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(bed / "position.json"));
+  EXPECT_EQ(csv(out() / "results.csv").size(), 3u);
+}
+
+TEST_F(Campaign, ASimulationRunAgainReplacesItsSnapshots) {
+  std::string text = tiny_campaign(2);
+  text = text.substr(text.find("[material]"));
+  text = text.substr(0, text.find("[design]"));
+  const fs::path file = write(text);
+  const fs::path directory = folder_ / "sim";
+  const std::string command = "simulate " + file.string() + " -o " + directory.string();
+  ASSERT_EQ(run_dmls(command, folder_).exit_code, 0);
+  const std::size_t first = dmls::engine::list_snapshots(directory / "snapshots.h5").size();
+  ASSERT_EQ(run_dmls(command, folder_).exit_code, 0);
+  EXPECT_EQ(dmls::engine::list_snapshots(directory / "snapshots.h5").size(), first)
+      << "the second run appended to the first one's snapshots";
 }
 
 TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
