@@ -30,6 +30,7 @@ add_library(dmls_study STATIC
   config/diagnostic.cpp
   config/input_schema.cpp
   config/listing.cpp
+  config/input_file.cpp
   config/loader.cpp
   config/material_presets.cpp
   config/name_list.cpp

@@ -30,6 +30,7 @@ add_executable(dmls_tests
   config/test_schema.cpp
   config/test_loader.cpp
   config/test_input_reference.cpp
+  config/test_input_file.cpp
   reports/test_csv_reader.cpp
   reports/test_csv_table.cpp
   reports/test_encodings.cpp

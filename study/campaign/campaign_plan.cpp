@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "campaign/responses.hpp"
+#include "config/input_file.hpp"
 #include "design/full_factorial.hpp"
 #include "design/latin_hypercube.hpp"
 #include "design/maximin_latin_hypercube.hpp"
@@ -184,8 +185,9 @@ std::vector<std::string> split(const std::string& line) {
 Eigen::MatrixXd read_points(const Config& c, const std::vector<Factor>& factors) {
   // The loader resolved the path against the campaign file's folder.
   const std::filesystem::path file = c.text("design.points");
-  std::ifstream in(file);
-  if (!in) reject_at(c, "design.points", fmt::format("cannot read {}", file.string()));
+  std::istringstream in(config::read_bounded(file, config::kMaximumDataBytes,
+                                             diagnostic_at(c, "design.points", "").where,
+                                             "design.points"));
   std::string line;
   std::getline(in, line);
   const std::vector<std::string> header = split(line);

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "config/input_file.hpp"
 #include "consistency.hpp"
 #include "material_presets.hpp"
 #include "units.hpp"
@@ -501,13 +502,21 @@ Config parse_input(std::string_view text, const std::filesystem::path& file_name
 }
 
 Config load_input(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream || std::filesystem::is_directory(file)) {
-    throw InputError({file.string(), 0, 0}, "", "cannot read the file");
+  const std::string text = read_toml_input(file);
+  // An empty or comment-only file is most likely a mistake (the wrong file, one not yet
+  // written); run as the whole default reference case it would run for minutes.
+  bool sets_something = false;
+  try {
+    sets_something = !toml::parse(text, file.string()).empty();
+  } catch (const toml::parse_error&) {
+    sets_something = true;  // parse_input reports the syntax error where it is
   }
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return parse_input(text.str(), file);
+  if (!sets_something) {
+    throw InputError({file.string(), 0, 0}, "",
+                     "this file sets nothing (an empty file is not the default reference case: "
+                     "write the sections to run, e.g. [laser] power = \"300 W\")");
+  }
+  return parse_input(text, file);
 }
 
 }  // namespace dmls::config

@@ -13,7 +13,9 @@
 
 namespace dmls::config {
 
-/// Reads and validates `file`. Throws InputError.
+/// Reads and validates `file`: a regular file within the size and nesting limits
+/// (input_file.hpp) that sets something (an empty or comment-only file is refused). Throws
+/// InputError.
 Config load_input(const std::filesystem::path& file);
 
 /// Validates TOML text as if read from a file named `file_name` (relative paths in it are taken

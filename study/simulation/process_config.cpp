@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "config/input_file.hpp"
 #include "engine/contact_time_scales.hpp"
 #include "engine/io/particle_checks.hpp"
 #include "engine/io/particle_csv.hpp"
@@ -242,6 +243,12 @@ ProcessSetup process_setup(const Config& c) {
   setup.time_step = mechanics_step(c, spec);
   if (auto file = c.optional_text("powder.file")) {
     const std::filesystem::path path = *file;  // the loader resolved it against the input's folder
+    const config::Setting* setting = c.find("powder.file");
+    config::check_bounded(path, config::kMaximumDataBytes,
+                          setting->origin == config::Origin::file
+                              ? setting->where
+                              : config::Location{c.source_file(), 0, 0},
+                          "powder.file");
     try {
       setup.initial_particles = engine::read_particle_csv(
           path, {spec.materials[0].density, spec.powder.initial_temperature, 0});

@@ -4,6 +4,7 @@
 #include <toml++/toml.h>
 
 #include "config/diagnostic.hpp"
+#include "config/input_file.hpp"
 #include "config/schema.hpp"
 
 namespace dmls::validation {
@@ -44,15 +45,17 @@ Size size_of(const fs::path& file, const toml::node& node) {
 
 bool is_validation_file(const fs::path& file) {
   try {
-    const toml::table root = toml::parse_file(file.string());
+    const toml::table root = toml::parse(config::read_toml_input(file), file.string());
     return root.size() == 1 && root["validation"].is_table();
   } catch (const toml::parse_error&) {
     return false;
+  } catch (const config::InputError&) {
+    return false;  // not readable, too large or too deep: the input loader says which
   }
 }
 
 ValidationFile read_validation_file(const fs::path& file) {
-  const toml::table root = toml::parse_file(file.string());
+  const toml::table root = toml::parse(config::read_toml_input(file), file.string());
   const toml::table& table = *root["validation"].as_table();
   ValidationFile result;
   bool has_cases = false;

@@ -1,0 +1,111 @@
+#include "config/input_file.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace dmls::config {
+
+namespace {
+
+std::uintmax_t effective_limit(std::uintmax_t limit) {
+  if (const char* override_text = std::getenv("DMLS_MAX_INPUT_BYTES")) {
+    char* end = nullptr;
+    const unsigned long long value = std::strtoull(override_text, &end, 10);
+    if (end != override_text && *end == '\0' && value > 0) return value;
+  }
+  return limit;
+}
+
+}  // namespace
+
+void check_bounded(const std::filesystem::path& file, std::uintmax_t limit, const Location& where,
+                   const std::string& key) {
+  std::error_code error;
+  const auto status = std::filesystem::status(file, error);
+  // At the file itself the location names it already; at a key the message must.
+  const std::string named = key.empty() ? std::string() : file.string() + ": ";
+  if (error || !std::filesystem::exists(status)) {
+    throw InputError(where, key, named + "cannot read the file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    throw InputError(
+        where, key,
+        fmt::format("{} is not a regular file (a directory, device or pipe)", file.string()));
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+  const std::uintmax_t allowed = effective_limit(limit);
+  if (error || bytes > allowed) {
+    throw InputError(where, key,
+                     fmt::format("{} holds {} bytes, more than the {} an input may hold (set "
+                                 "DMLS_MAX_INPUT_BYTES to allow more)",
+                                 file.string(), bytes, allowed));
+  }
+}
+
+std::string read_bounded(const std::filesystem::path& file, std::uintmax_t limit,
+                         const Location& where, const std::string& key) {
+  check_bounded(file, limit, where, key);
+  std::ifstream stream(file, std::ios::binary);
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (!stream) throw InputError(where, key, file.string() + ": cannot read the file");
+  return text.str();
+}
+
+void check_nesting(const std::string& text, const std::filesystem::path& file) {
+  std::uint32_t line = 1, column = 0;
+  int depth = 0, dots = 0;
+  const auto too_deep = [&](int level) {
+    if (level <= kMaximumNesting) return;
+    throw InputError({file.string(), line, column}, "",
+                     fmt::format("nested more than {} levels deep (arrays, inline tables or "
+                                 "dotted keys): no input needs that",
+                                 kMaximumNesting));
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      dots = 0;
+      continue;
+    }
+    if (c == '#') {  // a comment runs to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {  // a string: skip to its end, multi-line ones included
+      const bool triple = text.compare(i, 3, std::string(3, c)) == 0;
+      const std::string close = triple ? std::string(3, c) : std::string(1, c);
+      std::size_t j = i + close.size();
+      while (j < text.size() && text.compare(j, close.size(), close) != 0) {
+        if (c == '"' && text[j] == '\\') ++j;  // an escaped character
+        if (j < text.size() && text[j] == '\n') {
+          ++line;
+          column = 0;
+        }
+        ++j;
+      }
+      i = std::min(j + close.size() - 1, text.size());
+      continue;
+    }
+    if (c == '[' || c == '{') too_deep(++depth);
+    if (c == ']' || c == '}') --depth;
+    if (c == '.') too_deep(++dots);
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '=') dots = 0;
+  }
+}
+
+std::string read_toml_input(const std::filesystem::path& file) {
+  std::string text = read_bounded(file, kMaximumInputBytes, {file.string(), 0, 0});
+  check_nesting(text, file);
+  return text;
+}
+
+}  // namespace dmls::config

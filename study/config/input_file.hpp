@@ -1,0 +1,43 @@
+#pragma once
+// Reading a file a user names, bounded before anything is parsed.
+//
+// An input file, a points file or a powder file may name anything: /dev/zero, a FIFO, a file of
+// gigabytes, TOML nested tens of thousands deep (which overflows the parser's stack). Each is
+// refused here with the limit it broke, before it is read whole or parsed, so that no input can
+// exhaust memory, hang or crash the program.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "config/diagnostic.hpp"
+
+namespace dmls::config {
+
+/// The largest input (TOML) file read, in bytes: 1 MiB, far above any hand-written input; the
+/// environment variable DMLS_MAX_INPUT_BYTES raises it.
+inline constexpr std::uintmax_t kMaximumInputBytes = std::uintmax_t{1} << 20;
+/// The largest data file (design.points, powder.file) read, in bytes: 1 GiB (a particle CSV of
+/// 10 million particles); DMLS_MAX_INPUT_BYTES raises it too.
+inline constexpr std::uintmax_t kMaximumDataBytes = std::uintmax_t{1} << 30;
+/// The deepest nesting of arrays, inline tables and dotted keys accepted in a TOML input.
+inline constexpr int kMaximumNesting = 64;
+
+/// Throws InputError at `where` and `key` (empty: the file itself), naming the file and the
+/// limit, unless `file` is a regular file no larger than `limit` bytes (or the
+/// DMLS_MAX_INPUT_BYTES override).
+void check_bounded(const std::filesystem::path& file, std::uintmax_t limit, const Location& where,
+                   const std::string& key = "");
+
+/// The text of `file`, after check_bounded.
+std::string read_bounded(const std::filesystem::path& file, std::uintmax_t limit,
+                         const Location& where, const std::string& key = "");
+
+/// Throws InputError at the line and column where `text` nests arrays, inline tables or dotted
+/// keys deeper than kMaximumNesting (strings and comments skipped).
+void check_nesting(const std::string& text, const std::filesystem::path& file);
+
+/// read_bounded (kMaximumInputBytes) and check_nesting: the TOML text of an input file.
+std::string read_toml_input(const std::filesystem::path& file);
+
+}  // namespace dmls::config

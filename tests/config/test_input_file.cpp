@@ -1,0 +1,118 @@
+// Inputs are bounded before they are parsed (study/config/input_file.hpp): special files, files
+// above the size limit, TOML nested deeper than the limit and files that set nothing are each
+// refused with an InputError naming the limit, at its line and column where there is one, and
+// the command line exits 2 for every one of them.
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "config/input_file.hpp"
+#include "config/loader.hpp"
+#include "support/executable.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dmls::config::InputError;
+
+class InputFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = fs::temp_directory_path() / "dmls_input_file";
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(folder_ / name) << text;
+    return folder_ / name;
+  }
+  fs::path folder_;
+};
+
+/// The first diagnostic of loading `file`; fails the test when it loads.
+dmls::config::Diagnostic refusal(const fs::path& file) {
+  try {
+    dmls::config::load_input(file);
+  } catch (const InputError& e) {
+    return e.diagnostics().front();
+  }
+  ADD_FAILURE() << file << " was accepted";
+  return {};
+}
+
+TEST_F(InputFile, SpecialFilesAreRefusedBeforeTheyAreRead) {
+  const fs::path fifo = folder_ / "pipe.toml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const fs::path& file : {fs::path("/dev/zero"), fifo, folder_}) {
+    EXPECT_NE(refusal(file).message.find("is not a regular file"), std::string::npos) << file;
+  }
+  EXPECT_NE(refusal(folder_ / "missing.toml").message.find("cannot read the file"),
+            std::string::npos);
+}
+
+TEST_F(InputFile, AFileAboveTheSizeLimitIsRefusedUnlessTheLimitIsRaised) {
+  const std::string big =
+      "[laser]\npower = \"300 W\"\n" + std::string(dmls::config::kMaximumInputBytes, '#') + "\n";
+  const fs::path file = write("big.toml", big);
+  EXPECT_NE(refusal(file).message.find(fmt::format("more than the {} an input may hold",
+                                                   dmls::config::kMaximumInputBytes)),
+            std::string::npos);
+  setenv("DMLS_MAX_INPUT_BYTES", std::to_string(2 * big.size()).c_str(), 1);
+  EXPECT_NO_THROW(dmls::config::load_input(file));
+  unsetenv("DMLS_MAX_INPUT_BYTES");
+}
+
+TEST_F(InputFile, NestingDeeperThanTheLimitIsRefusedAtItsPlace) {
+  const int depth = 30000;  // deep enough to overflow the TOML parser's stack
+  const std::string arrays = "a = " + std::string(depth, '[') + std::string(depth, ']') + "\n";
+  std::string inline_tables = "a = ";
+  for (int i = 0; i < depth; ++i) inline_tables += "{b = ";
+  inline_tables += "1" + std::string(depth, '}') + "\n";
+  std::string dotted = "[a";
+  for (int i = 0; i < depth; ++i) dotted += ".a";
+  dotted += "]\n";
+  const int limit = dmls::config::kMaximumNesting;
+  for (const auto& [name, text, column] :
+       {std::tuple{"arrays", arrays, 4 + limit + 1}, std::tuple{"inline", inline_tables, 0},
+        std::tuple{"dotted", dotted, 2 * (limit + 1) + 1}}) {
+    const dmls::config::Diagnostic d = refusal(write(std::string(name) + ".toml", text));
+    EXPECT_NE(d.message.find(fmt::format("nested more than {} levels", limit)), std::string::npos)
+        << name;
+    EXPECT_EQ(d.where.line, 1u) << name;
+    if (column > 0) {
+      EXPECT_EQ(d.where.column, static_cast<std::uint32_t>(column)) << name;
+    }
+  }
+  // Strings and comments do not count, and a normal input passes.
+  EXPECT_NO_THROW(dmls::config::check_nesting(
+      "s = \"" + std::string(200, '[') + "\" # " + std::string(200, '{') + "\nx = 1.5\n",
+      "strings.toml"));
+}
+
+TEST_F(InputFile, AFileThatSetsNothingIsRefused) {
+  for (const std::string& text : {std::string(), std::string("# a comment only\n\n")}) {
+    EXPECT_NE(refusal(write("empty.toml", text)).message.find("this file sets nothing"),
+              std::string::npos);
+  }
+}
+
+TEST_F(InputFile, TheCommandLineExitsWithTwoAndWritesNothing) {
+  const std::string deep = "a = " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  for (const fs::path& file :
+       {fs::path("/dev/zero"), write("empty.toml", ""), write("deep.toml", deep)}) {
+    const fs::path out = folder_ / "out";
+    const dmls::testing::Outcome result =
+        dmls::testing::run_dmls(file.string() + " -o " + out.string(), folder_);
+    EXPECT_EQ(result.exit_code, 2) << file << result.err;
+    EXPECT_FALSE(fs::exists(out)) << file;
+  }
+}
+
+}  // namespace
