@@ -130,8 +130,8 @@ class Run {
         // A slice naming points the design lacks is refused before the store is touched.
         slice_(options.points ? options.points->ids_within(plan_.design_points())
                               : std::vector<int>{}),
-        store_(options.directory, plan_, config, options.restart),
         analysis_(read_analysis_settings(config, factor_keys(plan_))),
+        store_(accepted_store()),
         replicates_(read_replicates(config).count) {}
 
   CampaignOutcome go() {
@@ -150,7 +150,6 @@ class Run {
                  options_.points ? " in the slice " + options_.points->text : "", outcome_.reused,
                  pending.size());
     const bool analyse = analysis_.enabled && !options_.points;
-    if (analyse) check_design_size(config_, analysis_, plan_);
     for (const config::Diagnostic& w : design_warnings(config_, plan_)) {
       spdlog::warn("{}", w.format("warning"));
     }
@@ -177,6 +176,15 @@ class Run {
   }
 
  private:
+  /// The store, once everything that can refuse the campaign has been checked; nothing is
+  /// written before.
+  CampaignStore accepted_store() const {
+    if (analysis_.enabled && !options_.points) check_design_size(config_, analysis_, plan_);
+    CampaignStore::refuse_unless_usable(options_.directory, plan_, config_, options_.restart);
+    if (options_.accepted) options_.accepted();
+    return CampaignStore(options_.directory, plan_, config_, options_.restart);
+  }
+
   /// The ids this run is about: the slice's, else every point of the plan.
   std::vector<int> chosen_points() const {
     if (options_.points) return slice_;
@@ -298,8 +306,8 @@ class Run {
   PointExecutor& executor_;
   Plan plan_;
   std::vector<int> slice_;
-  CampaignStore store_;
   AnalysisSettings analysis_;
+  CampaignStore store_;
   int replicates_ = 1;
   Records records_;
   std::map<RecordKey, std::string> running_;  ///< the running simulations' stages

@@ -10,6 +10,7 @@
 // design points run and the analysis waits for the merged store (store_merge.hpp).
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -28,6 +29,10 @@ struct RunOptions {
   bool dry_run = false;
   bool terminal = false;             ///< draw a progress line instead of plain log lines
   std::optional<PointSlice> points;  ///< run only these design points, and no analysis
+  /// Called once the campaign is accepted — its plan, slice, analysis settings, design size and
+  /// store directory — and before anything is written (the CLI starts campaign.log there), so
+  /// that a refused campaign leaves the file system as it was.
+  std::function<void()> accepted{};
 };
 
 struct CampaignOutcome {

@@ -137,31 +137,36 @@ std::vector<std::vector<double>> read_csv_columns(const fs::path& file,
 
 }  // namespace
 
-CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config::Config& config,
-                             bool restart)
-    : directory_(std::move(directory)), replicates_(read_replicates(config).count) {
-  const fs::path file = directory_ / "manifest.json";
-  const json wanted = manifest(plan, config);
+void CampaignStore::refuse_unless_usable(const fs::path& directory, const Plan& plan,
+                                         const config::Config& config, bool restart) {
+  const fs::path file = directory / "manifest.json";
   if (fs::exists(file) && !restart) {
-    const std::string why = mismatch(read_json(file), wanted);
+    const std::string why = mismatch(read_json(file), manifest(plan, config));
     if (!why.empty()) {
       throw StoreMismatch(fmt::format(
           "{}: cannot continue the campaign there: {}; run with --restart to discard its results "
           "or choose another output directory with -o",
-          directory_.string(), why));
+          directory.string(), why));
     }
-  } else if (fs::exists(directory_) && restart) {
+  } else if (!restart && fs::exists(directory) && !fs::is_empty(directory) &&
+             !fs::exists(directory / "campaign.log")) {
+    throw StoreMismatch(
+        fmt::format("{}: the directory is not empty and holds no campaign; choose another with -o",
+                    directory.string()));
+  }
+}
+
+CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config::Config& config,
+                             bool restart)
+    : directory_(std::move(directory)), replicates_(read_replicates(config).count) {
+  refuse_unless_usable(directory_, plan, config, restart);
+  if (fs::exists(directory_) && restart) {
     for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
     for (const char* name :
          {"results.csv", "design.csv", "points.csv", "campaign.h5", "manifest.json",
           "surrogate.json", "optimum.json", "sensitivity.csv", "main_effects.csv"}) {
       fs::remove(directory_ / name);
     }
-  } else if (fs::exists(directory_) && !fs::is_empty(directory_) &&
-             !fs::exists(directory_ / "campaign.log")) {
-    throw StoreMismatch(
-        fmt::format("{}: the directory is not empty and holds no campaign; choose another with -o",
-                    directory_.string()));
   }
   fs::create_directories(directory_ / "points");
   fs::create_directories(directory_ / "beds");

@@ -79,6 +79,12 @@ class CampaignStore {
   CampaignStore(std::filesystem::path directory, const Plan& plan, const config::Config& config,
                 bool restart);
 
+  /// The constructor's refusals, without writing anything: throws StoreMismatch when
+  /// `directory` holds another campaign or this one with changed inputs (unless `restart`), or
+  /// is not empty and holds no campaign.
+  static void refuse_unless_usable(const std::filesystem::path& directory, const Plan& plan,
+                                   const config::Config& config, bool restart);
+
   const std::filesystem::path& directory() const { return directory_; }
   /// points/000001 for replicate 1 of point 1, points/000001-r2 for its replicate 2.
   std::filesystem::path point_directory(const RecordKey& key) const;

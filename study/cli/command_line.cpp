@@ -199,10 +199,10 @@ std::filesystem::path campaign_directory(const Arguments& args, const config::Co
 }
 
 /// Runs the campaign on `executor` and reports the outcome as an exit code.
-int run_and_report(const config::Config& config, const campaign::RunOptions& options,
+int run_and_report(const config::Config& config, campaign::RunOptions options,
                    campaign::PointExecutor& executor) {
   try {
-    if (!options.dry_run) log_to_file(options.directory);
+    options.accepted = [directory = options.directory] { log_to_file(directory); };
     const campaign::CampaignOutcome outcome = campaign::run_campaign(config, options, executor);
     if (options.dry_run) return kSuccess;
     spdlog::info(

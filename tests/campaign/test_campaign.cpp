@@ -508,7 +508,15 @@ TEST_F(Campaign, TooFewPointsForTheModelAreRefusedBeforeAnythingRuns) {
   EXPECT_NE(refused.err.find("surrogate.model"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("needs at least 8 successful points"), std::string::npos)
       << refused.err;
-  EXPECT_FALSE(fs::exists(out() / "points" / "000001"));
+  EXPECT_FALSE(fs::exists(out())) << "a refused campaign wrote its store";
+  // A directory that holds something else is refused, and gains no campaign.log.
+  fs::create_directories(out());
+  std::ofstream(out() / "notes.txt") << "mine\n";
+  const dmls::testing::Outcome foreign = run(write(tiny_campaign(4)).string());
+  EXPECT_EQ(foreign.exit_code, 2) << foreign.err;
+  EXPECT_NE(foreign.err.find("is not empty and holds no campaign"), std::string::npos)
+      << foreign.err;
+  EXPECT_FALSE(fs::exists(out() / "campaign.log"));
 }
 
 TEST_F(Campaign, AFailureRadiusOutsideTheUnitCubeIsRefusedAtItsLine) {
@@ -551,10 +559,15 @@ struct OptimizeMistake {
 class OptimizeMistakes : public Campaign, public ::testing::WithParamInterface<OptimizeMistake> {};
 
 TEST_P(OptimizeMistakes, AreReportedAtTheirKeyAndLine) {
-  const dmls::testing::Outcome checked =
-      run_dmls("check " + write(tiny_campaign(4) + GetParam().section).string(), folder_);
+  const fs::path file = write(tiny_campaign(4) + GetParam().section);
+  const dmls::testing::Outcome checked = run_dmls("check " + file.string(), folder_);
   EXPECT_EQ(checked.exit_code, 2);
   EXPECT_NE(checked.err.find(GetParam().expected), std::string::npos) << checked.err;
+  // Run, the campaign is refused the same way before anything is written.
+  const dmls::testing::Outcome ran = run(file.string());
+  EXPECT_EQ(ran.exit_code, 2) << ran.err;
+  EXPECT_NE(ran.err.find(GetParam().expected), std::string::npos) << ran.err;
+  EXPECT_FALSE(fs::exists(out())) << "a refused campaign wrote its store";
 }
 
 // The tiny campaign has 46 lines; the appended sections start on line 47.

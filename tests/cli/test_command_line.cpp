@@ -81,7 +81,7 @@ TEST_F(CommandLine, CheckPrintsTheResolvedInput) {
 }
 
 TEST_F(CommandLine, GlobalOptionsWorkAfterTheSubcommand) {
-  const fs::path file = write("case.toml", "");
+  const fs::path file = write("case.toml", "[laser]\npower = \"300 W\"\n");
   EXPECT_EQ(run("check " + file.string() + " --threads 1 --quiet").exit_code, 0);
   EXPECT_EQ(run("--threads 2 --log-level debug check " + file.string()).exit_code, 0);
 }
@@ -107,7 +107,7 @@ TEST_F(CommandLine, RejectedInputWritesNothing) {
 }
 
 TEST_F(CommandLine, CampaignCommandNeedsACampaignFile) {
-  const fs::path file = write("case.toml", "");
+  const fs::path file = write("case.toml", "[laser]\npower = \"300 W\"\n");  // a simulation
   const Outcome outcome = run(file.string());
   EXPECT_EQ(outcome.exit_code, 2);
   EXPECT_NE(outcome.err.find("not a campaign"), std::string::npos) << outcome.err;
