@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -59,7 +61,13 @@ void CsvTable::write(const std::filesystem::path& file) const {
   {
     std::ofstream out(temporary, std::ios::binary);
     write(out);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", temporary.string()));
+    // Closed before it is judged: what the buffer still holds is written (or fails, on a full
+    // disk) only then.
+    out.close();
+    if (!out) {
+      throw std::runtime_error(
+          fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
+    }
   }
   std::filesystem::rename(temporary, file);
 }

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -28,9 +30,11 @@ void write_atomically(const fs::path& file, const std::string& text) {
   {
     std::ofstream out(temporary, std::ios::binary);
     out << text;
-    out.flush();
-    if (!out)
-      throw std::runtime_error(fmt::format("{}: cannot write the file", temporary.string()));
+    out.close();
+    if (!out) {
+      throw std::runtime_error(
+          fmt::format("cannot write {}: {}", temporary.string(), std::strerror(errno)));
+    }
   }
   fs::rename(temporary, file);
 }

@@ -350,6 +350,26 @@ TEST_F(Campaign, ASimulationRunAgainReplacesItsSnapshots) {
       << "the second run appended to the first one's snapshots";
 }
 
+TEST_F(Campaign, AFullDiskEndsTheRunWithOneLineAndTheStoreResumes) {
+  // results.csv's temporary file on a full device (/dev/full: every write fails with ENOSPC),
+  // in a directory that already holds the campaign's log.
+  fs::create_directories(out());
+  std::ofstream(out() / "campaign.log").flush();
+  fs::create_symlink("/dev/full", out() / "results.csv.tmp");
+  const fs::path file = write(tiny_campaign(3));
+  const dmls::testing::Outcome full = run(file.string());
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_NE(full.err.find("error: cannot write " + (out() / "results.csv.tmp").string() +
+                          ": No space left on device"),
+            std::string::npos)
+      << full.err;
+  EXPECT_EQ(full.err.find("terminate"), std::string::npos) << full.err;
+  fs::remove(out() / "results.csv.tmp");  // space is back
+  const dmls::testing::Outcome resumed = run(file.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(csv(out() / "results.csv").size(), 4u);
+}
+
 TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
   const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
