@@ -11,6 +11,7 @@ add_library(dmls_study STATIC
   campaign/campaign_runner.cpp
   campaign/campaign_store.cpp
   campaign/design_checks.cpp
+  campaign/interruption.cpp
   campaign/mpi_launch.cpp
   campaign/point_means.cpp
   campaign/point_slice.cpp

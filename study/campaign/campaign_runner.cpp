@@ -16,6 +16,7 @@
 #include "campaign/campaign_analysis.hpp"
 #include "campaign/campaign_jobs.hpp"
 #include "campaign/design_checks.hpp"
+#include "campaign/interruption.hpp"
 #include "campaign/replicates.hpp"
 #include "campaign/response_models.hpp"
 #include "design/latin_hypercube.hpp"
@@ -225,6 +226,7 @@ class Run {
     }
     executor_.make_beds(store_, missing);
     outcome_.beds_made += static_cast<int>(missing.size());
+    stop_if_asked();  // the beds not begun are not made
   }
 
   void run_points(const std::vector<RecordKey>& pending) {
@@ -254,6 +256,18 @@ class Run {
     };
     executor_.run_points(store_, jobs, finished, running);
     if (options_.terminal) std::cerr << '\n';
+    stop_if_asked();
+  }
+
+  /// Ends the run with Interrupted when a stop signal came, saying what the store keeps.
+  void stop_if_asked() const {
+    const int signal = stop_signal();
+    if (signal == 0) return;
+    std::size_t kept = 0;
+    for (const RecordKey& key : runs_of(chosen_points())) kept += records_.count(key);
+    throw Interrupted(signal, fmt::format("interrupted: {} of {} simulations are kept in {}; run "
+                                          "the same command to resume",
+                                          kept, outcome_.points, options_.directory.string()));
   }
 
   void report_point(const PointRecord& r) {

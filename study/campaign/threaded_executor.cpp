@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "campaign/campaign_jobs.hpp"
+#include "campaign/interruption.hpp"
 
 namespace dmls::campaign {
 
@@ -41,7 +42,8 @@ void run_pool(std::size_t count, Sharing sharing, std::atomic<bool>& stop, Work&
   for (int w = 0; w < sharing.workers; ++w) {
     pool.emplace_back([&] {
       omp_set_num_threads(sharing.threads_each);
-      for (std::size_t k = next++; k < count && !stop; k = next++) {
+      // A stop signal lets the running jobs finish and starts no other.
+      for (std::size_t k = next++; k < count && !stop && stop_signal() == 0; k = next++) {
         try {
           work(k);
         } catch (...) {
@@ -106,6 +108,7 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
   std::map<RecordKey, std::string> stages;  ///< of the running simulations
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
+  bool pool_ended = false;  ///< every worker stopped (all jobs done, or a stop signal)
   std::thread pool([&] {
     try {
       run_pool(points.size(), sharing, stop, [&](std::size_t k) {
@@ -128,8 +131,10 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
     } catch (...) {
       std::lock_guard lock(mutex);
       failure = std::current_exception();
-      ready.notify_one();
     }
+    std::lock_guard lock(mutex);
+    pool_ended = true;
+    ready.notify_one();
   });
   // The caller's thread hands the finished points on, so the runner writes from one thread.
   try {
@@ -138,8 +143,9 @@ void ThreadedExecutor::run_points(const CampaignStore& store, const std::vector<
       std::map<RecordKey, std::string> now_running;
       {
         std::unique_lock lock(mutex);
-        ready.wait_for(lock, std::chrono::seconds(1), [&] { return !done.empty() || failure; });
-        if (failure && done.empty()) break;
+        ready.wait_for(lock, std::chrono::seconds(1),
+                       [&] { return !done.empty() || failure || pool_ended; });
+        if ((failure || pool_ended) && done.empty()) break;
         batch.swap(done);
         now_running = stages;
       }

@@ -20,6 +20,7 @@
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_runner.hpp"
 #include "campaign/design_checks.hpp"
+#include "campaign/interruption.hpp"
 #include "campaign/mpi_launch.hpp"
 #include "campaign/prediction.hpp"
 #include "campaign/slurm_script.hpp"
@@ -154,6 +155,9 @@ int simulate_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
   const std::filesystem::path directory = output_directory(args, *config);
+  campaign::end_at_stop_signals(fmt::format(
+      "interrupted: {} holds an unfinished run; the same command runs it again from the start",
+      directory.string()));
   try {
     const auto progress = [](const std::string& line) { spdlog::info("{}", line); };
     const simulation::SimulationResult result =
@@ -202,7 +206,10 @@ std::filesystem::path campaign_directory(const Arguments& args, const config::Co
 int run_and_report(const config::Config& config, campaign::RunOptions options,
                    campaign::PointExecutor& executor) {
   try {
-    options.accepted = [directory = options.directory] { log_to_file(directory); };
+    options.accepted = [directory = options.directory] {
+      log_to_file(directory);
+      campaign::catch_stop_signals();
+    };
     const campaign::CampaignOutcome outcome = campaign::run_campaign(config, options, executor);
     if (options.dry_run) return kSuccess;
     spdlog::info(
@@ -211,12 +218,17 @@ int run_and_report(const config::Config& config, campaign::RunOptions options,
         outcome.done, outcome.points, outcome.failed, outcome.reused, outcome.beds_made,
         (options.directory / "results.csv").string());
     const int report = write_report_logged(options.directory);
+    // A stop signal during the analysis or the report came after every simulation was kept.
+    if (const int signal = campaign::stop_signal()) return 128 + signal;
     return outcome.failed > 0 ? kRunFailed : report;
   } catch (const config::InputError& rejected) {
     for (const config::Diagnostic& problem : rejected.diagnostics()) {
       std::cerr << problem.format() << '\n';
     }
     return kBadInput;
+  } catch (const campaign::Interrupted& stop) {
+    spdlog::warn("{}", stop.what());
+    return stop.exit_code();
   } catch (const campaign::StoreMismatch& mismatch) {
     spdlog::error("{}", mismatch.what());
     return kBadInput;

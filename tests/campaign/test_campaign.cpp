@@ -2,6 +2,7 @@
 // re-use, failed points, resuming after a killed run, and the agreement of the CSV and HDF5
 // stores. The campaign is tiny (a 0.3 x 0.3 mm bed of 60 um powder) so that a run takes seconds.
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -46,13 +47,18 @@ class Campaign : public ::testing::Test {
   }
   fs::path out() const { return folder_ / "out"; }
 
-  /// Runs the campaign `file` and kills it (SIGKILL) once `finished` records are written, while
-  /// others run; then resumes it and checks that no record finished before the kill was written
-  /// again and that all `total` records are done.
-  void kill_and_resume(const fs::path& file, std::size_t finished, std::size_t total) const {
+  /// Runs the campaign `file` and sends it `signal` once `finished` records are written, while
+  /// others run; then resumes it and checks that no record finished before the signal was
+  /// written again and that all `total` records are done. SIGKILL ends it at once; SIGINT and
+  /// SIGTERM must let it stop by itself, with 128 + the signal and a line on what was kept.
+  void kill_and_resume(const fs::path& file, std::size_t finished, std::size_t total,
+                       int signal = SIGKILL) const {
+    const fs::path err = folder_ / "killed.err";
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
+      const int descriptor = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(descriptor, STDERR_FILENO);
       const std::string output = (out()).string();
       execl(DMLS_EXECUTABLE, DMLS_EXECUTABLE, "--quiet", "--threads", "2", file.c_str(), "-o",
             output.c_str(), static_cast<char*>(nullptr));
@@ -70,10 +76,19 @@ class Campaign : public ::testing::Test {
       if (written >= finished) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    kill(child, SIGKILL);
+    kill(child, signal);
     int status = 0;
     waitpid(child, &status, 0);
     ASSERT_GE(written, finished) << "the campaign did not get far enough to be killed mid-way";
+    if (signal != SIGKILL) {
+      ASSERT_TRUE(WIFEXITED(status)) << "the campaign did not stop by itself";
+      EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+      const std::string said = dmls::testing::slurp(err);
+      EXPECT_NE(said.find("simulations are kept in " + out().string() +
+                          "; run the same command to resume"),
+                std::string::npos)
+          << said;
+    }
     std::map<std::string, fs::file_time_type> before;
     for (const auto& entry : fs::directory_iterator(out() / "points")) {
       if (fs::exists(entry.path() / "result.json")) {
@@ -255,6 +270,12 @@ TEST_F(Campaign, ReplicatesRunEveryPointOnEachReplicateBedAndSummariseThem) {
   EXPECT_TRUE(beds_differ) << "the replicates ran on different beds";
 }
 
+TEST_F(Campaign, CtrlCAndSigtermStopAtTheNextSafePointAndTheRunResumes) {
+  kill_and_resume(write(tiny_campaign(10, "", "20 ms")), 3, 10, SIGINT);
+  fs::remove_all(out());
+  kill_and_resume(write(tiny_campaign(10, "", "20 ms")), 3, 10, SIGTERM);
+}
+
 TEST_F(Campaign, AReplicatedCampaignResumedAfterAKillLosesNoRecord) {
   kill_and_resume(write(replicated(tiny_campaign(4, "", "20 ms"), 3)), 4, 12);
 }
@@ -294,8 +315,9 @@ TEST_F(Campaign, DesignSizeAndStoreNameAreBoundedAtTheirLines) {
   std::string wrapped = tiny_campaign(4);
   // 2^32 + 2 became 2 points through a 32-bit cast.
   wrapped.replace(wrapped.find("samples = 4"), 11, "samples = 4294967298");
-  refused(wrapped, "tiny.toml:36:11: error: design.samples: 4294967298 is outside the allowed "
-                   "range [1, 100000]");
+  refused(wrapped,
+          "tiny.toml:36:11: error: design.samples: 4294967298 is outside the allowed "
+          "range [1, 100000]");
   std::string escaping = tiny_campaign(4);
   escaping.replace(escaping.find("name = \"tiny\""), 13, "name = \"../../escape\"");
   refused(escaping, "tiny.toml:2:8: error: campaign.name: '../../escape' is not a plain folder");
