@@ -336,8 +336,7 @@ constexpr double kParticleStepsPerThreadSecond = 4e6;
 double estimate_bed_seconds(const config::Config& config, int threads) {
   const simulation::ProcessSetup setup = simulation::process_setup(config);
   const engine::ProcessSpec& s = setup.spec;
-  const double particles =
-      1.3 * 0.6 * s.bed.length * s.bed.width * s.bed.layer_thickness / s.powder.sizes.mean_volume();
+  const double particles = simulation::poured_particles(s);
   const double fall = std::sqrt(2.0 * 2.6 * s.bed.layer_thickness / s.gravity);
   const double sweep = (s.bed.length / engine::RecoatSpec{}.blade_speed);
   const double steps = (fall + 0.005 + sweep + 0.005) / s.mechanics_step;

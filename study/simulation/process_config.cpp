@@ -220,6 +220,11 @@ std::size_t first_thermal_stage(const engine::ProcessSpec& spec) {
   return spec.stages.size();
 }
 
+double poured_particles(const engine::ProcessSpec& spec) {
+  return 1.3 * 0.6 * spec.bed.length * spec.bed.width * spec.bed.layer_thickness /
+         spec.powder.sizes.mean_volume();
+}
+
 ProcessSetup process_setup(const Config& c) {
   ProcessSetup setup;
   engine::ProcessSpec& spec = setup.spec;
@@ -232,6 +237,18 @@ ProcessSetup process_setup(const Config& c) {
               0,
               c.flag("bed.adiabatic_plate")};
   spec.powder = {sizes(c), 0, c.real("bed.initial_temperature")};
+  if (const double particles = poured_particles(spec); particles > kMaximumParticles) {
+    const config::Setting* length = c.find("bed.length");
+    throw config::InputError(
+        length->origin == config::Origin::file ? length->where
+                                               : config::Location{c.source_file(), 0, 0},
+        "bed.length",
+        fmt::format("a {:.3g} x {:.3g} mm bed with {:.3g} mm layers would be poured with about "
+                    "{:.3g} particles, more than the {:.3g} a run may hold; simulate a smaller "
+                    "bed or a coarser powder",
+                    spec.bed.length * 1e3, spec.bed.width * 1e3, spec.bed.layer_thickness * 1e3,
+                    particles, kMaximumParticles));
+  }
   spec.stages = stages(c);
   spec.layers = static_cast<int>(c.integer("bed.layers"));
   spec.gravity = c.real("bed.gravity");

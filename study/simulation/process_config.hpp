@@ -28,8 +28,19 @@ struct ProcessSetup {
 };
 
 /// Builds the setup; throws config::InputError naming the file and key when a value the schema
-/// could not check is unusable (an unreadable powder.file, a refused time step).
+/// could not check is unusable (an unreadable powder.file, a refused time step, a bed that would
+/// hold more than kMaximumParticles).
 ProcessSetup process_setup(const config::Config& config);
+
+/// The most particles a bed may be poured with: 5 million, beyond any bed this machine class
+/// simulates in a day (the largest benchmark bed holds 1.5 million); a 1 m long reference bed of
+/// 30 um powder (10 million) took 4.7 GB within a minute and then exhausted the memory.
+inline constexpr double kMaximumParticles = 5e6;
+
+/// About how many particles the deposit of one layer pours: 1.3 times the layer's volume
+/// (bed.length x bed.width x bed.layer_thickness) at a solid fraction of 0.6, over the powder's
+/// mean particle volume (the reference bed: 17,870 against 17,877 poured).
+double poured_particles(const engine::ProcessSpec& spec);
 
 /// The first stage index of a layer that is neither deposit nor recoat.
 std::size_t first_thermal_stage(const engine::ProcessSpec& spec);

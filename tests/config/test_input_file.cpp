@@ -103,6 +103,19 @@ TEST_F(InputFile, AFileThatSetsNothingIsRefused) {
   }
 }
 
+TEST_F(InputFile, ABedOfTenMillionParticlesIsRefusedAtItsLength) {
+  // 1 m x 0.9 mm x 0.2 mm of 30 um powder: about 1e7 particles (it used to end in
+  // std::bad_alloc, with no location).
+  const fs::path file = write("huge.toml", "[bed]\nlength = \"1 m\"\n");
+  const dmls::testing::Outcome result = dmls::testing::run_dmls(
+      "simulate " + file.string() + " -o " + (folder_ / "out").string(), folder_);
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("huge.toml:2:10: error: bed.length: a 1e+03 x 0.9 mm bed"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("more than the 5e+06 a run may hold"), std::string::npos) << result.err;
+}
+
 TEST_F(InputFile, TheCommandLineExitsWithTwoAndWritesNothing) {
   const std::string deep = "a = " + std::string(5000, '[') + std::string(5000, ']') + "\n";
   for (const fs::path& file :
