@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_cdf.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "campaign/point_means.hpp"
@@ -20,21 +21,28 @@ ReplicateSpread spread_at(const std::map<int, std::vector<double>>& values, int 
   return spread_of(found == values.end() ? std::vector<double>{} : found->second);
 }
 
+/// The successful replicates' values, by point, of each constraint's response, gathered once
+/// for all the points feasible() judges.
+using ConstraintValues = std::vector<std::map<int, std::vector<double>>>;
+
+ConstraintValues constraint_values(const AnalysisSettings& settings, const Records& records) {
+  ConstraintValues values;
+  for (const ResponseConstraint& c : settings.constraints) {
+    values.push_back(values_by_point(records, index_of(c.response)));
+  }
+  return values;
+}
+
 /// Whether point `id` meets every constraint: derived columns by their formula, responses by the
 /// point's mean.
 bool feasible(const config::Config& config, const AnalysisSettings& settings, const Plan& plan,
-              const Records& records, int id) {
+              const ConstraintValues& values, int id) {
   const auto derived = derived_columns(point_config(config, plan, id - 1));
-  for (const ResponseConstraint& c : settings.constraints) {
-    double value = NAN;
-    bool is_derived = false;
-    for (const auto& [name, v] : derived) {
-      if (name == c.response) {
-        value = v;
-        is_derived = true;
-      }
-    }
-    if (!is_derived) value = spread_at(values_by_point(records, index_of(c.response)), id).mean;
+  for (std::size_t k = 0; k < settings.constraints.size(); ++k) {
+    const ResponseConstraint& c = settings.constraints[k];
+    const auto column = std::find_if(derived.begin(), derived.end(),
+                                     [&](const auto& d) { return d.first == c.response; });
+    const double value = column != derived.end() ? column->second : spread_at(values[k], id).mean;
     if (!std::isfinite(value) || (c.min && value < *c.min) || (c.max && value > *c.max)) {
       return false;
     }
@@ -70,12 +78,14 @@ std::optional<nlohmann::json> better_point_run(const config::Config& config,
   const ReplicateSpread reference = spread_at(values, verification);
   if (reference.n == 0) return std::nullopt;
   const double sign = settings.sense == optimizer::Sense::minimise ? 1.0 : -1.0;
+  const ConstraintValues constrained = constraint_values(settings, records);
   std::optional<int> best;
   double best_difference = 0.0;
   for (const auto& [id, point_values] : values) {
     if (plan.origins[static_cast<std::size_t>(id - 1)].kind == PointKind::verification) continue;
     const double difference = sign * (reference.mean - spread_of(point_values).mean);
-    if (difference <= best_difference || !feasible(config, settings, plan, records, id)) continue;
+    if (difference <= best_difference || !feasible(config, settings, plan, constrained, id))
+      continue;
     best = id;
     best_difference = difference;
   }

@@ -181,9 +181,7 @@ class Run {
   /// written before.
   CampaignStore accepted_store() const {
     if (analysis_.enabled && !options_.points) check_design_size(config_, analysis_, plan_);
-    CampaignStore::refuse_unless_usable(options_.directory, plan_, config_, options_.restart);
-    if (options_.accepted) options_.accepted();
-    return CampaignStore(options_.directory, plan_, config_, options_.restart);
+    return CampaignStore(options_.directory, plan_, config_, options_.restart, options_.accepted);
   }
 
   /// The ids this run is about: the slice's, else every point of the plan.

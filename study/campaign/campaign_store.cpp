@@ -139,10 +139,9 @@ std::vector<std::vector<double>> read_csv_columns(const fs::path& file,
   return columns;
 }
 
-}  // namespace
-
-void CampaignStore::refuse_unless_usable(const fs::path& directory, const Plan& plan,
-                                         const config::Config& config, bool restart) {
+/// The constructor's refusals, made before anything is written.
+void refuse_unless_usable(const fs::path& directory, const Plan& plan, const config::Config& config,
+                          bool restart) {
   const fs::path file = directory / "manifest.json";
   if (fs::exists(file) && !restart) {
     const std::string why = mismatch(read_json(file), manifest(plan, config));
@@ -160,10 +159,13 @@ void CampaignStore::refuse_unless_usable(const fs::path& directory, const Plan& 
   }
 }
 
+}  // namespace
+
 CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config::Config& config,
-                             bool restart)
+                             bool restart, const std::function<void()>& before_writing)
     : directory_(std::move(directory)), replicates_(read_replicates(config).count) {
   refuse_unless_usable(directory_, plan, config, restart);
+  if (before_writing) before_writing();
   if (fs::exists(directory_) && restart) {
     for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
     for (const char* name :

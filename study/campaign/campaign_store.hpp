@@ -23,6 +23,7 @@
 // thread. Resuming reads the records and runs only the points without one.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -73,17 +74,13 @@ class StoreMismatch : public std::runtime_error {
 
 class CampaignStore {
  public:
-  /// Opens (or creates) the store of `plan` in `directory`. Throws StoreMismatch when the
-  /// directory holds a different campaign or one whose inputs or first points differ, unless
-  /// `restart`, which empties it first.
+  /// Opens (or creates) the store of `plan` in `directory`. Throws StoreMismatch, before
+  /// anything is written, when the directory holds a different campaign or one whose inputs or
+  /// first points differ (unless `restart`, which empties it first), or is not empty and holds
+  /// no campaign. `before_writing`, when set, is called once the directory is accepted and
+  /// before the store writes anything to it.
   CampaignStore(std::filesystem::path directory, const Plan& plan, const config::Config& config,
-                bool restart);
-
-  /// The constructor's refusals, without writing anything: throws StoreMismatch when
-  /// `directory` holds another campaign or this one with changed inputs (unless `restart`), or
-  /// is not empty and holds no campaign.
-  static void refuse_unless_usable(const std::filesystem::path& directory, const Plan& plan,
-                                   const config::Config& config, bool restart);
+                bool restart, const std::function<void()>& before_writing = {});
 
   const std::filesystem::path& directory() const { return directory_; }
   /// points/000001 for replicate 1 of point 1, points/000001-r2 for its replicate 2.

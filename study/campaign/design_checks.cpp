@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/laser/scan_path.hpp"
+
 namespace dmls::campaign {
 
 namespace {
-
-/// ScanPath's slack in "as many lines as fit" (engine/laser/scan_path.cpp).
-constexpr double kFitTolerance = 1e-9;
 
 /// The factor entry that varies `key`, 1-based, or 0.
 std::size_t factor_entry(const Plan& plan, const std::string& key) {
@@ -101,9 +100,17 @@ void clamped_response_warning(const config::Config& c, std::vector<config::Diagn
 }  // namespace
 
 long scan_lines(double area_length, double area_width, double hatch, double angle) {
-  const double across =
-      std::abs(area_length * std::sin(angle)) + std::abs(area_width * std::cos(angle));
-  return static_cast<long>(std::floor(across / hatch + kFitTolerance));
+  engine::ScanSettings settings;
+  settings.area = {0.0, area_length, 0.0, area_width};
+  settings.hatch = hatch;
+  settings.hatch_angle = angle;
+  try {
+    const engine::ScanPath path(settings);  // the lines the laser stage would scan
+    return std::count_if(path.segments().begin(), path.segments().end(),
+                         [](const engine::ScanSegment& s) { return s.beam_on; });
+  } catch (const std::invalid_argument&) {
+    return 0;  // no line fits
+  }
 }
 
 std::vector<config::Diagnostic> design_warnings(const config::Config& c, const Plan& plan) {

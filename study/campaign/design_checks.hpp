@@ -19,8 +19,8 @@ namespace dmls::campaign {
 /// The fewest scan lines per layer a design may have everywhere without a warning.
 inline constexpr int kMinimumScanLines = 3;
 
-/// Scan lines of one layer: as many hatch-wide strips as fit across the lines in the scan
-/// rectangle (ScanPath's placement rule) for lines at `angle` to the x axis.
+/// Scan lines of one layer: the beam-on lines of the ScanPath of a rectangle of this size with
+/// lines at `angle` to the x axis (0 when not one fits).
 long scan_lines(double area_length, double area_width, double hatch, double angle);
 
 /// The warnings of a campaign's design, in file order.

@@ -108,7 +108,10 @@ std::vector<PointSpread> point_spreads(const Plan& plan, const Records& records,
 
 optimizer::TrainingData response_data(const Plan& plan, const Records& records,
                                       std::size_t response) {
-  const std::vector<PointSpread> points = point_spreads(plan, records, response);
+  return training_data(plan, point_spreads(plan, records, response));
+}
+
+optimizer::TrainingData training_data(const Plan& plan, const std::vector<PointSpread>& points) {
   if (points.empty()) {
     throw std::invalid_argument("no successful point has a value of this response");
   }
@@ -202,12 +205,12 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
   for (const std::string& name : names) {
     const std::size_t index = response_index(name);
     try {
-      const optimizer::TrainingData data = response_data(plan, records, index);
+      const std::vector<PointSpread> points = point_spreads(plan, records, index);
+      const optimizer::TrainingData data = training_data(plan, points);
       optimizer::Selection selection =
           optimizer::fit_by_name(data, settings.model, settings.kriging);
       const std::string& unit = response_specs()[index].unit;
-      const NoiseVerdict verdict =
-          noise_verdict(*selection.model, point_spreads(plan, records, index));
+      const NoiseVerdict verdict = noise_verdict(*selection.model, points);
       fits.models.push_back(
           {name, unit, std::move(selection.model), std::move(selection.candidates), verdict});
       const ResponseModel& fitted = fits.models.back();

@@ -96,6 +96,9 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
 optimizer::TrainingData response_data(const Plan& plan, const Records& records,
                                       std::size_t response);
 
+/// The training data of the point spreads `points` (point_spreads): the same as response_data.
+optimizer::TrainingData training_data(const Plan& plan, const std::vector<PointSpread>& points);
+
 /// sqrt(sd² + noise variance / replicates) at each point: the uncertainty around the prediction
 /// of the mean of `replicates` new simulations, which is what a simulated mean is compared
 /// against.
