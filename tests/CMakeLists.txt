@@ -24,8 +24,10 @@ target_compile_definitions(dmls_engine_tests PRIVATE DMLS_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine
                      ${DMLS_TEST_ENVIRONMENT})
 
-# Unit and property tests of the other libraries, and of the command line.
-add_executable(dmls_tests
+# The input loader and the campaign store without simulations: their own binary, so that CI can
+# run them too under the sanitizers (CTest label `input-and-store`; the executable they call on
+# bad input is built with them).
+add_executable(dmls_input_store_tests
   config/test_units.cpp
   config/test_schema.cpp
   config/test_loader.cpp
@@ -34,6 +36,19 @@ add_executable(dmls_tests
   config/test_temperature_tables.cpp
   config/test_heat_path_keys.cpp
   config/test_plausibility.cpp
+  campaign/test_campaign_store.cpp
+)
+target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
+target_include_directories(dmls_input_store_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dmls_input_store_tests PRIVATE
+  DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DMLS_EXECUTABLE="$<TARGET_FILE:dmls-study>")
+add_dependencies(dmls_input_store_tests dmls-study)
+gtest_discover_tests(dmls_input_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS input-and-store
+                     ${DMLS_TEST_ENVIRONMENT})
+
+# Unit and property tests of the other libraries, and of the command line.
+add_executable(dmls_tests
   reports/test_csv_reader.cpp
   reports/test_csv_table.cpp
   reports/test_encodings.cpp

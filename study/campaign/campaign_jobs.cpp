@@ -37,6 +37,16 @@ simulation::BedStart make_job_bed(const config::Config& point, const fs::path& d
   return simulation::make_bed(point, directory, progress);
 }
 
+PointRecord failed_record(const Job& job, const std::string& error) {
+  PointRecord r;
+  r.id = job.id;
+  r.replicate = job.replicate;
+  r.bed = job.bed;
+  r.error = error;
+  r.responses.assign(response_specs().size(), NAN);
+  return r;
+}
+
 PointRecord run_job_point(const config::Config& point, const Job& job, const fs::path& directory,
                           const simulation::BedStart& bed, const simulation::ProgressLine& progress,
                           const simulation::StageStarting& starting) {

@@ -25,6 +25,9 @@ simulation::BedStart make_job_bed(const config::Config& point,
                                   const std::filesystem::path& directory, int threads,
                                   const simulation::ProgressLine& progress);
 
+/// The record of `job` failed with `error` (its responses NaN).
+PointRecord failed_record(const Job& job, const std::string& error);
+
 /// Runs the point of `job` on `bed` into `directory` (emptied first: what an interrupted attempt
 /// left is discarded). A simulation that fails gives a failed record with its message.
 PointRecord run_job_point(const config::Config& point, const Job& job,

@@ -161,8 +161,8 @@ class Run {
         store_.record_plan(plan_, config_);
         std::vector<int> added(static_cast<std::size_t>(count));
         std::iota(added.begin(), added.end(), first);
-        const std::vector<RecordKey> runs = runs_of(added);
-        outcome_.points += static_cast<int>(runs.size());
+        outcome_.points += static_cast<int>(runs_of(added).size());
+        const std::vector<RecordKey> runs = runs_of(runnable(added));
         make_beds(runs);
         run_points(runs);
       });
@@ -183,6 +183,34 @@ class Run {
     if (analysis_.enabled && !options_.points) check_design_size(config_, analysis_, plan_);
     design_point_warnings(config_, plan_);  // refuses a point that could not run
     return CampaignStore(options_.directory, plan_, config_, options_.restart, options_.accepted);
+  }
+
+  /// Of the points the analysis adds (refinement, verification: chosen inside the design's
+  /// bounds, but where no design point may have been), those the checks before a run accept;
+  /// the others are recorded as failed with the reason, said once each, and never run.
+  std::vector<int> runnable(const std::vector<int>& added) {
+    std::vector<int> accepted;
+    for (const int id : added) {
+      const std::vector<config::Diagnostic> refused =
+          check_design_point(config_, plan_, id).refused;
+      if (refused.empty()) {
+        accepted.push_back(id);
+        continue;
+      }
+      std::string why;
+      for (const config::Diagnostic& d : refused) {
+        why += (why.empty() ? "" : "; ") + d.key + ": " + d.message;
+      }
+      spdlog::warn("point {} ({}) cannot run and is recorded as failed: {}", id,
+                   point_values(plan_, id), why);
+      std::vector<PointRecord> failed;
+      for (const RecordKey& key : runs_of({id})) failed.push_back(failed_record(job(key), why));
+      for (PointRecord& r : failed) {
+        store_.record(r);
+        records_[r.key()] = std::move(r);
+      }
+    }
+    return accepted;
   }
 
   /// The ids this run is about: the slice's, else every point of the plan.
@@ -214,17 +242,31 @@ class Run {
     return j;
   }
 
-  /// The beds the pending runs need that the store does not hold, one job per fingerprint.
+  /// The beds the pending runs need that the store does not hold, one job per fingerprint. A
+  /// bed that cannot be made is remembered (not tried again in this run; a resumed run tries it
+  /// anew) and its runs are recorded as failed by run_points.
   void make_beds(const std::vector<RecordKey>& pending) {
     std::vector<Job> missing;
     std::set<std::string> seen;
     for (const RecordKey& key : pending) {
       Job bed = job(key);
-      if (store_.has_bed(bed.bed) || !seen.insert(bed.bed).second) continue;
+      if (store_.has_bed(bed.bed) || failed_beds_.count(bed.bed) || !seen.insert(bed.bed).second) {
+        continue;
+      }
       missing.push_back(std::move(bed));
     }
-    executor_.make_beds(store_, missing);
-    outcome_.beds_made += static_cast<int>(missing.size());
+    const BedFailures failures = executor_.make_beds(store_, missing);
+    outcome_.beds_made += static_cast<int>(missing.size() - failures.size());
+    for (const auto& [fingerprint, error] : failures) {
+      std::vector<std::string> runs;
+      for (const RecordKey& key : pending) {
+        if (job(key).bed == fingerprint) runs.push_back(describe(key));
+      }
+      spdlog::error("bed {} could not be made: {}; {} recorded as failed: {}", fingerprint, error,
+                    runs.size() == 1 ? "its run is" : fmt::format("its {} runs are", runs.size()),
+                    fmt::join(runs, ", "));
+      failed_beds_.emplace(fingerprint, error);
+    }
     stop_if_asked();  // the beds not begun are not made
   }
 
@@ -234,25 +276,37 @@ class Run {
       return;
     }
     std::vector<Job> jobs;
-    for (const RecordKey& key : pending) jobs.push_back(job(key));
+    std::vector<PointRecord> without_bed;
+    for (const RecordKey& key : pending) {
+      Job j = job(key);
+      const auto failed_bed = failed_beds_.find(j.bed);
+      if (failed_bed == failed_beds_.end()) {
+        jobs.push_back(std::move(j));
+      } else {
+        without_bed.push_back(failed_record(j, "its bed could not be made: " + failed_bed->second));
+      }
+    }
     const auto start = Clock::now();
     std::size_t seen = 0;
     running_.clear();
-    const auto finished = [&](std::vector<PointRecord> batch) {
+    const auto keep = [&](std::vector<PointRecord> batch, bool announce) {
       for (PointRecord& r : batch) {
         running_.erase(r.key());
         store_.record(r);
-        report_point(r);
+        if (announce) report_point(r);
         records_[r.key()] = std::move(r);
       }
       seen += batch.size();
       store_.write_tables(plan_, config_, records_);
-      show_progress(seen, jobs.size(), start, true);
+      show_progress(seen, pending.size(), start, true);
     };
+    const auto finished = [&](std::vector<PointRecord> batch) { keep(std::move(batch), true); };
     const auto running = [&](const std::map<RecordKey, std::string>& stages) {
       running_ = stages;
-      show_progress(seen, jobs.size(), start, false);
+      show_progress(seen, pending.size(), start, false);
     };
+    // Their bed's failure was said once, in make_beds; not again for each of its runs.
+    if (!without_bed.empty()) keep(std::move(without_bed), false);
     executor_.run_points(store_, jobs, finished, running);
     if (options_.terminal) std::cerr << '\n';
     stop_if_asked();
@@ -324,6 +378,7 @@ class Run {
   int replicates_ = 1;
   Records records_;
   std::map<RecordKey, std::string> running_;  ///< the running simulations' stages
+  BedFailures failed_beds_;                   ///< the beds this run could not make
   CampaignOutcome outcome_;
 };
 

@@ -121,18 +121,6 @@ long scan_lines(double area_length, double area_width, double hatch, double angl
 
 namespace {
 
-/// "laser.power = 163.3 W, laser.speed = 0.8444 m/s": the factor values of design point `id`.
-std::string point_values(const Plan& plan, int id) {
-  std::string values;
-  for (std::size_t f = 0; f < plan.factors.size(); ++f) {
-    const std::string& unit = plan.factors[f].unit;
-    values += fmt::format("{}{} = {:.4g}{}", values.empty() ? "" : ", ", plan.factors[f].key,
-                          plan.values(id - 1, static_cast<Eigen::Index>(f)),
-                          unit == "1" ? "" : " " + unit);
-  }
-  return values;
-}
-
 /// Locates a problem at a key the design varies at that factor's entry (the file's own line for
 /// the key, if any, says nothing of the value the point gives it).
 void locate_at_factor(const config::Config& c, const Plan& plan, config::Diagnostic& d) {
@@ -145,6 +133,38 @@ void locate_at_factor(const config::Config& c, const Plan& plan, config::Diagnos
 }
 
 }  // namespace
+
+std::string point_values(const Plan& plan, int id) {
+  std::string values;
+  for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+    const std::string& unit = plan.factors[f].unit;
+    values += fmt::format("{}{} = {:.4g}{}", values.empty() ? "" : ", ", plan.factors[f].key,
+                          plan.values(id - 1, static_cast<Eigen::Index>(f)),
+                          unit == "1" ? "" : " " + unit);
+  }
+  return values;
+}
+
+DesignPointCheck check_design_point(const config::Config& c, const Plan& plan, int id) {
+  config::Config point = c;
+  for (std::size_t f = 0; f < plan.factors.size(); ++f) {
+    point.set(plan.factors[f].key, plan.values(id - 1, static_cast<Eigen::Index>(f)));
+  }
+  DesignPointCheck check;
+  check.refused = config::check_consistency(point);
+  if (!check.refused.empty()) return check;
+  try {
+    const simulation::ProcessSetup setup = simulation::process_setup(point);
+    engine::check_process_spec(setup.spec);
+    check.warnings = simulation::plausibility_warnings(point, setup.spec);
+  } catch (const config::InputError& error) {
+    check.refused = error.diagnostics();
+  } catch (const std::invalid_argument& error) {  // the engine's own check of the spec
+    check.refused.push_back(
+        config::diagnostic_at(c, config::entry_key("design.factor", 1, "key"), error.what()));
+  }
+  return check;
+}
 
 std::vector<config::Diagnostic> design_point_warnings(const config::Config& c, const Plan& plan) {
   std::vector<config::Diagnostic> out;
@@ -171,33 +191,11 @@ std::vector<config::Diagnostic> design_point_warnings(const config::Config& c, c
   std::optional<std::vector<config::Diagnostic>> first_refused;
   if (points == 0) note(simulation::plausibility_warnings(c, simulation::process_setup(c).spec), 0);
   for (Eigen::Index i = 0; i < points; ++i) {
-    config::Config point = c;
-    for (std::size_t f = 0; f < plan.factors.size(); ++f) {
-      point.set(plan.factors[f].key, plan.values(i, static_cast<Eigen::Index>(f)));
-    }
     const int id = static_cast<int>(i + 1);
-    std::vector<config::Diagnostic> refused = config::check_consistency(point);
-    if (refused.empty()) {
-      try {
-        const simulation::ProcessSetup setup = simulation::process_setup(point);
-        engine::check_process_spec(setup.spec);
-        note(simulation::plausibility_warnings(point, setup.spec), id);
-      } catch (const config::InputError& error) {
-        refused = error.diagnostics();
-      } catch (const std::invalid_argument& error) {  // the engine's own check of the spec
-        refused.push_back(
-            config::diagnostic_at(c, config::entry_key("design.factor", 1, "key"), error.what()));
-      }
-    }
+    DesignPointCheck check = check_design_point(c, plan, id);
+    note(check.warnings, id);
+    std::vector<config::Diagnostic>& refused = check.refused;
     if (!refused.empty()) {
-      // A bed that cannot be made stops the campaign when it runs: such a point is refused now.
-      for (config::Diagnostic& d : refused) {
-        if (!makes_the_bed(point, d.key)) continue;
-        locate_at_factor(c, plan, d);
-        d.message =
-            fmt::format("at design point {} ({}): {}", id, point_values(plan, id), d.message);
-        throw config::InputError({d});
-      }
       ++refused_points;
       if (!first_refused) {
         first_refused = refused;

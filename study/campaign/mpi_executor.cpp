@@ -44,16 +44,6 @@ void write_files(const fs::path& directory, const json& files, const std::string
   }
 }
 
-PointRecord failed_record(const Job& job, const std::string& error) {
-  PointRecord r;
-  r.id = job.id;
-  r.replicate = job.replicate;
-  r.bed = job.bed;
-  r.error = error;
-  r.responses.assign(response_specs().size(), NAN);
-  return r;
-}
-
 }  // namespace
 
 MpiExecutor::MpiExecutor(int ranks, std::chrono::seconds silence_limit)
@@ -80,13 +70,14 @@ MpiExecutor::~MpiExecutor() {
   }
 }
 
-void MpiExecutor::make_beds(const CampaignStore& store, const std::vector<Job>& beds) {
-  if (beds.empty()) return;
+BedFailures MpiExecutor::make_beds(const CampaignStore& store, const std::vector<Job>& beds) {
+  BedFailures failures;
+  if (beds.empty()) return failures;
   spdlog::info("making {} bed(s) on {} worker rank(s)", beds.size(), ranks_ - 1);
-  schedule("bed", beds, [&store](const Job& job, const json& result, const json& files) {
+  schedule("bed", beds, [&](const Job& job, const json& result, const json& files) {
     if (result.contains("error")) {
-      throw std::runtime_error(
-          fmt::format("bed {}: {}", job.bed, result.at("error").get<std::string>()));
+      failures.emplace(job.bed, result.at("error").get<std::string>());
+      return;
     }
     for (const json& line : result.at("log")) {
       spdlog::info("  bed: {}", line.get<std::string>());
@@ -95,6 +86,7 @@ void MpiExecutor::make_beds(const CampaignStore& store, const std::vector<Job>& 
     spdlog::info("bed {}: {} particles in {:.1f} s", job.bed, result.at("particles").get<long>(),
                  result.at("seconds").get<double>());
   });
+  return failures;
 }
 
 void MpiExecutor::run_points(const CampaignStore& store, const std::vector<Job>& points,
@@ -145,7 +137,6 @@ void MpiExecutor::lost(const std::string& kind, const Attempt& attempt, int rank
     return;
   }
   const std::string error = fmt::format("{} twice, the last time on rank {}", reason, rank);
-  if (kind == "bed") throw std::runtime_error(fmt::format("{}: {}", what, error));
   handle(attempt.job, {{"error", error}}, json::array());
 }
 

@@ -41,7 +41,7 @@ class MpiExecutor : public PointExecutor {
   MpiExecutor(const MpiExecutor&) = delete;
   MpiExecutor& operator=(const MpiExecutor&) = delete;
 
-  void make_beds(const CampaignStore& store, const std::vector<Job>& beds) override;
+  BedFailures make_beds(const CampaignStore& store, const std::vector<Job>& beds) override;
   void run_points(const CampaignStore& store, const std::vector<Job>& points,
                   const PointsFinished& finished, const PointsRunning& running) override;
 

@@ -36,13 +36,18 @@ using PointsFinished = std::function<void(std::vector<PointRecord>)>;
 /// layer 1"), for the progress display.
 using PointsRunning = std::function<void(const std::map<RecordKey, std::string>&)>;
 
+/// The beds that could not be made: bed fingerprint -> why (the simulation's error message).
+using BedFailures = std::map<std::string, std::string>;
+
 /// Runs beds and points for the runner. A class running simulations somewhere derives from it.
 class PointExecutor {
  public:
   virtual ~PointExecutor() = default;
 
-  /// Makes every bed of `beds` and saves it in the store. Throws when a bed cannot be made.
-  virtual void make_beds(const CampaignStore& store, const std::vector<Job>& beds) = 0;
+  /// Makes every bed of `beds` and saves it in the store, and returns those whose simulation
+  /// failed (an unstable pour, say): their points are then recorded as failed, not the campaign
+  /// stopped. Throws when the store cannot be written (a full disk), which ends the run.
+  virtual BedFailures make_beds(const CampaignStore& store, const std::vector<Job>& beds) = 0;
 
   /// Runs every point of `points` on its bed (already in the store) into its point directory and
   /// passes its record to `finished`; does not write the records itself. Tells `running` what

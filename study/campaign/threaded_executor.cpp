@@ -9,6 +9,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "campaign/campaign_jobs.hpp"
@@ -63,8 +64,9 @@ void run_pool(std::size_t count, Sharing sharing, std::atomic<bool>& stop, Work&
 ThreadedExecutor::ThreadedExecutor(const config::Config& campaign, int threads)
     : campaign_(campaign), threads_(std::max(1, threads)) {}
 
-void ThreadedExecutor::make_beds(const CampaignStore& store, const std::vector<Job>& beds) {
-  if (beds.empty()) return;
+BedFailures ThreadedExecutor::make_beds(const CampaignStore& store, const std::vector<Job>& beds) {
+  BedFailures failures;
+  if (beds.empty()) return failures;
   const Sharing sharing = share(threads_, beds.size());
   spdlog::info("making {} bed(s): {} at a time, {} thread(s) each", beds.size(), sharing.workers,
                sharing.threads_each);
@@ -75,15 +77,24 @@ void ThreadedExecutor::make_beds(const CampaignStore& store, const std::vector<J
     const std::string label = job.bed.substr(0, 8);
     spdlog::info("making bed {} (for {} and all that share it)", job.bed, describe(job.key()));
     const auto start = std::chrono::steady_clock::now();
-    simulation::BedStart bed = make_job_bed(
-        job_config(campaign_, job), store.bed_directory(job.bed), sharing.threads_each,
-        [&label](const std::string& line) { spdlog::info("  bed {}: {}", label, line); });
-    store.save_bed(job.bed, bed);
-    spdlog::info("bed {}: {} particles in {:.1f} s", job.bed, bed.particles.size(),
+    std::optional<simulation::BedStart> bed;
+    try {
+      bed = make_job_bed(
+          job_config(campaign_, job), store.bed_directory(job.bed), sharing.threads_each,
+          [&label](const std::string& line) { spdlog::info("  bed {}: {}", label, line); });
+    } catch (const std::exception& e) {
+      // The bed's own failure is its points' failure; the store's (below) ends the run.
+      std::lock_guard lock(mutex);
+      failures.emplace(job.bed, describe_error(e));
+      return;
+    }
+    store.save_bed(job.bed, *bed);
+    spdlog::info("bed {}: {} particles in {:.1f} s", job.bed, bed->particles.size(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     std::lock_guard lock(mutex);
-    beds_.insert_or_assign(job.bed, std::move(bed));
+    beds_.insert_or_assign(job.bed, std::move(*bed));
   });
+  return failures;
 }
 
 void ThreadedExecutor::load_beds(const CampaignStore& store, const std::vector<Job>& points) {

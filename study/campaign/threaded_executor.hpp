@@ -18,7 +18,7 @@ class ThreadedExecutor : public PointExecutor {
  public:
   ThreadedExecutor(const config::Config& campaign, int threads);
 
-  void make_beds(const CampaignStore& store, const std::vector<Job>& beds) override;
+  BedFailures make_beds(const CampaignStore& store, const std::vector<Job>& beds) override;
   void run_points(const CampaignStore& store, const std::vector<Job>& points,
                   const PointsFinished& finished, const PointsRunning& running) override;
 

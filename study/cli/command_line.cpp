@@ -203,13 +203,29 @@ std::filesystem::path campaign_directory(const Arguments& args, const config::Co
              .value_or(std::filesystem::path(args.input).stem().string());
 }
 
+/// How a campaign meets SIGINT and SIGTERM once its input is accepted.
+enum class StopSignals {
+  at_a_safe_point,  ///< in this process: the running simulations finish (interruption.hpp)
+  at_once,          ///< under mpirun, which ends every rank itself: what is kept is said at once
+};
+
 /// Runs the campaign on `executor` and reports the outcome as an exit code.
 int run_and_report(const config::Config& config, campaign::RunOptions options,
-                   campaign::PointExecutor& executor) {
+                   campaign::PointExecutor& executor,
+                   StopSignals stop = StopSignals::at_a_safe_point) {
   try {
-    options.accepted = [directory = options.directory] {
+    options.accepted = [directory = options.directory, stop] {
       log_to_file(directory);
-      campaign::catch_stop_signals();
+      if (stop == StopSignals::at_a_safe_point) {
+        campaign::catch_stop_signals();
+      } else {
+        // mpirun forwards the signal to every rank and kills those still running a second
+        // later: no simulation can finish, but every record written is whole.
+        campaign::end_at_stop_signals(fmt::format(
+            "interrupted: the MPI job ends; the finished simulations are kept in {}; run the "
+            "same command to resume",
+            directory.string()));
+      }
     };
     const campaign::CampaignOutcome outcome = campaign::run_campaign(config, options, executor);
     if (options.dry_run) return kSuccess;
@@ -252,7 +268,7 @@ int campaign_over_mpi(const config::Config& config, const campaign::RunOptions& 
     return kSuccess;
   }
   campaign::MpiExecutor executor(session.size(), std::chrono::seconds(rank_timeout));
-  const int code = run_and_report(config, options, executor);
+  const int code = run_and_report(config, options, executor, StopSignals::at_once);
   if (!executor.lost_ranks().empty()) {
     // MPI_Finalize would wait for the lost ranks; the store is complete, so end the job here.
     spdlog::warn("{} worker rank(s) were lost; ending the MPI job with MPI_Abort({})",

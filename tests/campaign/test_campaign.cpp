@@ -187,24 +187,61 @@ max = "500 um"
   EXPECT_NE(result.err.find("cannot run and will be recorded as failed"), std::string::npos);
 }
 
-TEST_F(Campaign, ABedWithoutPowderStopsTheCampaignBeforeItsPoints) {
-  // A 50 um layer of powder of 60 +- 1 um: the recoat sweeps every particle off (the input is
-  // not refused: without a lower truncation the normal distribution may hold smaller particles).
-  // Every point would fail on the empty bed with the same message.
-  std::string text = tiny_campaign(4);
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    text.replace(text.find(from), from.size(), to);
-  };
-  replace("layer_thickness = \"0.12 mm\"", "layer_thickness = \"50 um\"");
-  replace("diameter = \"60 um\"",
-          "distribution = \"normal\"\ndiameter = \"60 um\"\ndiameter_sd = \"1 um\"");
+TEST_F(Campaign, ABedThatCannotBeMadeFailsItsRunsAndIsSaidOnce) {
+  // A 50 um layer: the recoat sweeps every particle off, so the one bed of the campaign cannot
+  // be made and every point fails the same way. Said once, at the bed; every run is recorded.
+  const std::string text = dmls::testing::without_a_bed(tiny_campaign(4));
   const dmls::testing::Outcome result = run(write(text).string());
-  EXPECT_NE(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.err.find("layer 1 recoat: the blade swept every particle off the bed (the "
-                            "layer (50 um) is thinner than the largest particle"),
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  const std::string said = "layer 1 recoat: the blade swept every particle off the bed";
+  const std::size_t first = result.err.find(said);
+  ASSERT_NE(first, std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find(said, first + 1), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("its 4 runs are recorded as failed: point 1, point 2, point 3, "
+                            "point 4"),
             std::string::npos)
       << result.err;
   EXPECT_EQ(result.err.find("point 1 failed"), std::string::npos) << result.err;
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(results.size(), 5u);
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    EXPECT_EQ(results[i][column(results[0], "status")], "failed");
+  }
+  // The bed is not stored, so a rerun tries it again rather than reusing a failure.
+  const dmls::testing::Outcome again = run(write(text).string());
+  EXPECT_EQ(again.exit_code, 1) << again.err;
+  EXPECT_NE(again.err.find(said), std::string::npos) << again.err;
+}
+
+TEST_F(Campaign, ABedFailingAtSomeFactorValuesFailsOnlyThePointsOnIt) {
+  // The layer thickness makes the bed: beds under about 60 um lose their powder to the blade
+  // while running (no check foresees it); their points fail and the others run.
+  const std::string layer = R"(
+[[design.factor]]
+key = "bed.layer_thickness"
+min = "30 um"
+max = "110 um"
+)";
+  const dmls::testing::Outcome result =
+      run(write(dmls::testing::on_powder_a_thin_layer_loses(tiny_campaign(4, layer))).string());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("could not be made"), std::string::npos) << result.err;
+  const auto results = csv(out() / "results.csv");
+  ASSERT_EQ(results.size(), 5u);
+  int failed = 0, done = 0;
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    const double thickness = std::stod(results[i][column(results[0], "bed.layer_thickness")]);
+    const std::string& status = results[i][column(results[0], "status")];
+    if (thickness < 55e-6) {
+      EXPECT_EQ(status, "failed") << thickness;
+    } else if (thickness > 65e-6) {
+      EXPECT_EQ(status, "done") << thickness;
+    }
+    failed += status == "failed";
+    done += status == "done";
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_GT(done, 0);
 }
 
 TEST_F(Campaign, ResumesAfterAKilledRunWithoutRedoingFinishedPoints) {
@@ -332,15 +369,21 @@ TEST_F(Campaign, DesignSizeAndStoreNameAreBoundedAtTheirLines) {
   const std::string flooding = tiny_campaign(4) + "\n[output]\nsnapshot_interval = \"1e-12 s\"\n";
   refused(flooding, "error: output.snapshot_interval: at every design point (the first: ");
   // A factor range in which every point's spot is wider than the bed is refused at the factor's
-  // entry; so is a factor that makes the bed when one point's bed could not be made (here: an
-  // unstable time step), since a failing bed stops the campaign.
+  // entry.
   const std::string wide = tiny_campaign(
       4, "\n[[design.factor]]\nkey = \"laser.spot_diameter\"\nmin = \"0.4 mm\"\nmax = \"1 mm\"\n");
   refused(wide, "tiny.toml:49:7: error: laser.spot_diameter: at every design point (the first: ");
   refused(wide, "is larger than the bed");
+  // A factor that makes the bed, unstable at some of its values (here: the time step): those
+  // points' beds cannot be made, said at the factor's line before anything runs; the campaign is
+  // not refused, and those points are recorded as failed when they run.
   const std::string unstable = tiny_campaign(
       4, "\n[[design.factor]]\nkey = \"time.step\"\nmin = \"1e-8 s\"\nmax = \"2e-5 s\"\n");
-  refused(unstable, "tiny.toml:49:7: error: time.step: at design point ");
+  const dmls::testing::Outcome dry = run(write(unstable).string() + " --dry-run");
+  EXPECT_EQ(dry.exit_code, 0) << dry.err;
+  EXPECT_NE(dry.out.find("tiny.toml:49:7: warning: time.step: at "), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("cannot run and will be recorded as failed"), std::string::npos)
+      << dry.out;
 }
 
 TEST_F(Campaign, AnInputInAnotherFolderFindsTheFilesItNames) {
@@ -460,6 +503,35 @@ double number_after(const std::string& text, const std::string& label) {
 }
 
 }  // namespace
+
+TEST_F(Campaign, AVerificationPointThatCannotRunIsRecordedAsFailedNotRun) {
+  // The optimum is asked at a spot of 315 um, inside the design's range but wider than the
+  // 0.3 mm bed: the verification point is checked as a design point is, recorded as failed with
+  // the reason and not run; the campaign ends with its answer.
+  std::string text = tiny_campaign(6, R"(
+[[design.factor]]
+key = "laser.spot_diameter"
+min = "100 um"
+max = "320 um"
+)") + kOptimize;
+  text.replace(text.find("rounds = 1"), 10, "rounds = 0");
+  text += "\n[[optimize.fixed]]\nkey = \"laser.spot_diameter\"\nvalue = \"315 um\"\n";
+  const dmls::testing::Outcome result = run(write(text).string());
+  const auto results = csv(out() / "results.csv");
+  ASSERT_GE(results.size(), 2u) << result.err;
+  const auto& last = results.back();
+  EXPECT_EQ(last[column(results[0], "kind")], "verification") << result.err;
+  EXPECT_EQ(last[column(results[0], "status")], "failed");
+  EXPECT_NE(result.err.find("cannot run and is recorded as failed: laser.spot_diameter: "),
+            std::string::npos)
+      << result.err;
+  // Never run: its folder holds its record alone.
+  const fs::path folder =
+      out() / "points" / fmt::format("{:06d}", std::stoi(last[column(results[0], "id")]));
+  ASSERT_TRUE(fs::exists(folder / "result.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);
+  EXPECT_TRUE(fs::exists(out() / "optimum.json"));
+}
 
 TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   const fs::path file = write(tiny_campaign(5) + kOptimize);

@@ -229,6 +229,66 @@ TEST_F(CampaignScaling, AKilledWorkerRankIsGivenUpAndTheCampaignFinishes) {
   EXPECT_TRUE(job_state == 0 || job_state == 'Z') << job_state;
 }
 
+TEST_F(CampaignScaling, MpiRanksFailTheRunsOfABedThatCannotBeMade) {
+  if (!kWithMpi) GTEST_SKIP() << "built without MPI";
+  const fs::path file = write("tiny.toml", dmls::testing::without_a_bed(tiny_campaign(4)));
+  const Outcome run = run_on_three_ranks(file, folder_ / "mpi");
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find("could not be made: layer 1 recoat: the blade swept every particle off "
+                         "the bed"),
+            std::string::npos)
+      << run.err;
+  const auto results = csv(folder_ / "mpi" / "results.csv");
+  ASSERT_EQ(results.size(), 5u);
+  for (std::size_t i = 1; i < results.size(); ++i) {
+    EXPECT_EQ(results[i][column(results[0], "status")], "failed") << i;
+  }
+}
+
+TEST_F(CampaignScaling, AStopSignalToMpirunKeepsTheFinishedRecordsAndTheRunResumes) {
+  if (!kWithMpi) GTEST_SKIP() << "built without MPI";
+  // Points of a second or so each (a second layer's deposit and recoat), so that the signal
+  // comes while some run.
+  std::string text = tiny_campaign(6, "", "20 ms");
+  text.insert(text.find("layer_thickness"), "layers = 2\n");
+  const fs::path file = write("tiny.toml", text);
+  const fs::path store = folder_ / "mpi";
+  const pid_t launcher = launch(mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() +
+                                " -o " + store.string() + " 2>" + (folder_ / "err.txt").string());
+  ASSERT_GT(launcher, 0);
+  // SIGTERM to mpirun (what a scheduler sends) once the first point's record is written.
+  const auto records = [&] {
+    int n = 0;
+    if (!fs::exists(store / "points")) return n;
+    for (const auto& point : fs::directory_iterator(store / "points")) {
+      n += fs::exists(point.path() / "result.json");
+    }
+    return n;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (records() == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(records(), 0) << dmls::testing::slurp(folder_ / "err.txt");
+  kill(launcher, SIGTERM);
+  int status = 0;
+  waitpid(launcher, &status, 0);
+  const std::string err = dmls::testing::slurp(folder_ / "err.txt");
+  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err;
+  EXPECT_NE(err.find("interrupted: the MPI job ends; the finished simulations are kept in " +
+                     store.string() + "; run the same command to resume"),
+            std::string::npos)
+      << err;
+  const int kept = records();
+  ASSERT_LT(kept, 6) << "stopped before the end";
+  // The same command again: the kept records are whole and reused, the rest run.
+  const Outcome resumed = run_on_three_ranks(file, store);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(", " + std::to_string(kept) + " finished before, "), std::string::npos)
+      << resumed.err;
+  expect_every_point_done(store, 6);
+}
+
 TEST_F(CampaignScaling, AKilledJobProcessIsRunAgainAndTheCampaignFinishes) {
   if (!kWithMpi) GTEST_SKIP() << "built without MPI";
   const fs::path file = write("tiny.toml", tiny_campaign(4, "", "20 ms"));

@@ -67,8 +67,8 @@ std::vector<Refusal> refusals() {
       {"snapshots filling the disk", c + "\n[output]\nsnapshot_interval = \"1e-12 s\"\n"},
       {"no design point can run", c + "\n[[design.factor]]\nkey = \"laser.spot_diameter\"\nmin = "
                                       "\"0.4 mm\"\nmax = \"1 mm\"\n"},
-      {"a bed that cannot be made at one point",
-       c + "\n[[design.factor]]\nkey = \"time.step\"\nmin = \"1e-8 s\"\nmax = \"2e-5 s\"\n"},
+      {"no design point's bed can be made",
+       c + "\n[[design.factor]]\nkey = \"time.step\"\nmin = \"1e-4 s\"\nmax = \"2e-4 s\"\n"},
       {"gas left out of the heat paths",
        c + "\n[atmosphere]\ngas = \"argon\"\n[thermal]\npaths = [\"contact\"]\n"},
       {"unknown heat path", c + "\n[thermal]\npaths = [\"contact\", \"convection\"]\n"},

@@ -65,6 +65,25 @@ max = "1000 mm/s"
 )" + extra_factor;
 }
 
+/// The tiny campaign on powder of 60 +- 0.5 um, which a layer thinner than about 60 um loses to
+/// the recoat's blade: the input is not refused (without a lower truncation the normal
+/// distribution may hold smaller particles), so only the bed's simulation finds it.
+inline std::string on_powder_a_thin_layer_loses(std::string text) {
+  const std::string mono = "diameter = \"60 um\"";
+  text.replace(text.find(mono), mono.size(),
+               "distribution = \"normal\"\ndiameter = \"60 um\"\ndiameter_sd = \"0.5 um\"");
+  return text;
+}
+
+/// The tiny campaign whose one bed cannot be made: a 50 um layer of that powder, which the
+/// recoat sweeps off entirely.
+inline std::string without_a_bed(const std::string& campaign) {
+  std::string text = on_powder_a_thin_layer_loses(campaign);
+  const std::string layer = "layer_thickness = \"0.12 mm\"";
+  text.replace(text.find(layer), layer.size(), "layer_thickness = \"50 um\"");
+  return text;
+}
+
 /// The rows of a CSV file as cells.
 inline std::vector<std::vector<std::string>> csv(const std::filesystem::path& file) {
   std::ifstream in(file);

@@ -1,0 +1,158 @@
+// The campaign store in-process, without simulations: what the campaign tests check through the
+// executable, here small enough to run under AddressSanitizer and UBSan in CI (the label
+// `input-and-store`, with the loader's tests): records whole or absent, a resumed store reading
+// what it wrote, a bed's files round-tripping, another campaign refused before anything is
+// written.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "campaign/campaign_plan.hpp"
+#include "campaign/campaign_store.hpp"
+#include "campaign/responses.hpp"
+#include "campaign/tiny_campaign.hpp"
+#include "config/loader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using dmls::campaign::CampaignStore;
+using dmls::campaign::PointRecord;
+using dmls::campaign::RecordKey;
+
+class Store : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    folder_ = fs::temp_directory_path() / (std::string("dmls_store_") + test->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  static dmls::config::Config campaign(int samples, const std::string& hatch = "0.06 mm") {
+    std::string text = dmls::testing::tiny_campaign(samples);
+    text.replace(text.find("hatch = \"0.06 mm\""), 17, "hatch = \"" + hatch + "\"");
+    return dmls::config::parse_input(text, "tiny.toml");
+  }
+  fs::path directory() const { return folder_ / "store"; }
+
+  fs::path folder_;
+};
+
+PointRecord done_record(int id, int replicate, double first_response) {
+  PointRecord r;
+  r.id = id;
+  r.replicate = replicate;
+  r.ok = true;
+  r.bed = "bed-fingerprint";
+  r.wall_seconds = 1.5;
+  r.responses.assign(dmls::campaign::response_specs().size(), 0.25);
+  r.responses.front() = first_response;
+  return r;
+}
+
+TEST_F(Store, RecordsAreReadBackWholeByAResumedStore) {
+  const dmls::config::Config config = campaign(3);
+  const dmls::campaign::Plan plan = dmls::campaign::make_plan(config);
+  {
+    const CampaignStore store(directory(), plan, config, false);
+    store.record(done_record(1, 1, 300.0));
+    PointRecord failed;
+    failed.id = 2;
+    failed.error = "the spot is larger than the bed";
+    failed.responses.assign(dmls::campaign::response_specs().size(), NAN);
+    store.record(failed);
+    store.write_tables(plan, config, store.records());
+  }
+  // What a kill between the write and the rename leaves: a temporary file beside no record.
+  fs::create_directories(directory() / "points" / "000003");
+  std::ofstream(directory() / "points" / "000003" / "result.json.tmp") << "{\"id\": 3, \"ok\": tr";
+
+  const CampaignStore resumed(directory(), plan, config, false);
+  const dmls::campaign::Records records = resumed.records();
+  ASSERT_EQ(records.size(), 2u) << "the half-written record is no record";
+  const PointRecord& done = records.at(RecordKey{1, 1});
+  EXPECT_TRUE(done.ok);
+  EXPECT_EQ(done.responses.front(), 300.0);
+  EXPECT_EQ(done.bed, "bed-fingerprint");
+  const PointRecord& failed = records.at(RecordKey{2, 1});
+  EXPECT_FALSE(failed.ok);
+  EXPECT_EQ(failed.error, "the spot is larger than the bed");
+  EXPECT_TRUE(std::isnan(failed.responses.front()));
+  // The tables hold one row per point, its status among them.
+  const auto results = dmls::testing::csv(directory() / "results.csv");
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_EQ(results[1][dmls::testing::column(results[0], "status")], "done");
+  EXPECT_EQ(results[2][dmls::testing::column(results[0], "status")], "failed");
+}
+
+TEST_F(Store, ABedRoundTripsAndAnIncompleteOneIsNotStored) {
+  const dmls::config::Config config = campaign(2);
+  const dmls::campaign::Plan plan = dmls::campaign::make_plan(config);
+  const CampaignStore store(directory(), plan, config, false);
+  dmls::simulation::BedStart bed;
+  for (int i = 0; i < 5; ++i) {
+    dmls::engine::ParticleState p;
+    p.position = {1e-5 * i, 2e-5, 3e-5 * i};
+    p.velocity = {0.0, -1e-3 * i, 0.0};
+    p.radius = 30e-6;
+    p.density = 7800.0;
+    p.temperature = 300.0 + i;
+    bed.particles.add(p);
+  }
+  bed.position.layer = 1;
+  bed.position.stage = 2;
+  bed.position.time = 0.0125;
+  EXPECT_FALSE(store.has_bed("abc"));
+  store.save_bed("abc", bed);
+  ASSERT_TRUE(store.has_bed("abc"));
+  const std::optional<dmls::simulation::BedStart> loaded = store.load_bed("abc");
+  ASSERT_TRUE(loaded);
+  ASSERT_EQ(loaded->particles.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(loaded->particles.position[i], bed.particles.position[i]);
+    EXPECT_EQ(loaded->particles.velocity[i], bed.particles.velocity[i]);
+    EXPECT_EQ(loaded->particles.radius[i], bed.particles.radius[i]);
+    EXPECT_EQ(loaded->particles.temperature[i], bed.particles.temperature[i]);
+  }
+  EXPECT_EQ(loaded->position.stage, 2u);
+  EXPECT_EQ(loaded->position.time, 0.0125);
+  // A bed whose marker was never written (killed during the pour) is not a stored bed.
+  fs::remove(store.bed_directory("abc") / dmls::campaign::kBedMarker);
+  EXPECT_FALSE(store.has_bed("abc"));
+  EXPECT_FALSE(store.load_bed("abc"));
+}
+
+TEST_F(Store, AnotherCampaignIsRefusedBeforeAnythingIsWritten) {
+  const dmls::config::Config config = campaign(2);
+  {
+    const CampaignStore store(directory(), dmls::campaign::make_plan(config), config, false);
+    store.record(done_record(1, 1, 1.0));
+  }
+  const auto listing = [&] {
+    std::vector<std::pair<std::string, std::uintmax_t>> files;
+    for (const auto& entry : fs::recursive_directory_iterator(directory())) {
+      files.emplace_back(entry.path().string(), entry.is_regular_file() ? entry.file_size() : 0);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+  };
+  const auto before = listing();
+  const dmls::config::Config other = campaign(2, "0.07 mm");  // changed inputs
+  bool called = false;
+  EXPECT_THROW(CampaignStore(directory(), dmls::campaign::make_plan(other), other, false,
+                             [&] { called = true; }),
+               dmls::campaign::StoreMismatch);
+  EXPECT_FALSE(called);
+  EXPECT_EQ(listing(), before);
+  // --restart empties it and starts anew.
+  const CampaignStore restarted(directory(), dmls::campaign::make_plan(other), other, true);
+  EXPECT_TRUE(restarted.records().empty());
+}
+
+}  // namespace
