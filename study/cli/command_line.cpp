@@ -414,19 +414,28 @@ int reference_command(const Arguments& args) {
   return kSuccess;
 }
 
-/// Runs the cases and prints each report; succeeds when every row is within tolerance.
+/// Runs the cases and prints each report; succeeds when every check is within tolerance (a
+/// comparison with a published result that differs is counted and said, not a failure).
 int run_validation_cases(const std::vector<const validation::ValidationCase*>& chosen,
                          validation::Size size) {
   bool all_passed = true;
+  std::vector<validation::ValidationReport> reports;
   for (const validation::ValidationCase* c : chosen) {
     spdlog::info("validation case {} ({} size)", c->name,
                  size == validation::Size::full ? "full" : "reduced");
-    const validation::ValidationReport report = c->run(size);
-    std::cout << validation::format_report(report) << std::flush;
-    all_passed = all_passed && report.passed();
+    reports.push_back(c->run(size));
+    std::cout << validation::format_report(reports.back()) << std::flush;
+    all_passed = all_passed && reports.back().passed();
   }
-  std::cout << (all_passed ? "all validation rows within tolerance\n"
-                           : "some validation rows are out of tolerance\n");
+  std::cout << (all_passed ? "every check within tolerance" : "some checks are out of tolerance");
+  const validation::ComparisonCount compared = validation::count_comparisons(reports);
+  if (compared.agree + compared.differ > 0) {
+    std::cout << fmt::format(
+        "; comparisons with published results: {} agree, {} differ{}", compared.agree,
+        compared.differ,
+        size == validation::Size::full ? "" : " (at reduced size, on a coarser powder)");
+  }
+  std::cout << '\n';
   return all_passed ? kSuccess : kRunFailed;
 }
 

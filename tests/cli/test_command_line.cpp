@@ -137,7 +137,7 @@ TEST_F(CommandLine, AValidationFileRunsItsCasesAtItsSize) {
   EXPECT_EQ(ran.exit_code, 0) << ran.err;
   EXPECT_NE(ran.err.find("validation case restitution (reduced size)"), std::string::npos)
       << ran.err;
-  EXPECT_NE(ran.out.find("all validation rows within tolerance"), std::string::npos) << ran.out;
+  EXPECT_NE(ran.out.find("every check within tolerance"), std::string::npos) << ran.out;
 }
 
 TEST_F(CommandLine, AValidationFileNamingNoCaseOrAnotherSizeIsRefusedAtItsLine) {
