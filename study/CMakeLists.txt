@@ -39,6 +39,7 @@ add_library(dmls_study STATIC
   config/units.cpp
   config/value.cpp
   simulation/bed_statistics.cpp
+  simulation/mechanics_progress.cpp
   simulation/process_config.cpp
   simulation/plausibility.cpp
   simulation/run_simulation.cpp

@@ -56,6 +56,7 @@ add_executable(dmls_tests
   reports/test_plot_folder.cpp
   reports/test_vtk_polydata.cpp
   cli/test_command_line.cpp
+  simulation/test_mechanics_progress.cpp
 )
 add_subdirectory(optimizer)
 add_subdirectory(design)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/particles.hpp"
+#include "simulation/mechanics_progress.hpp"
 #include "simulation/plausibility.hpp"
 
 namespace dmls::simulation {
@@ -28,7 +29,13 @@ class Observer : public SimulationOutput {
       : SimulationOutput(directory, scan_area(spec)),
         spec_(spec),
         area_(scan_area(spec)),
-        progress_(progress) {}
+        progress_(progress),
+        mechanics_(spec, progress) {}
+
+  void sample(const engine::ProcessState& s) override {
+    SimulationOutput::sample(s);
+    mechanics_.sample(s);
+  }
 
   void stage_finished(const engine::ProcessState& s, const engine::StageReport& r) override {
     SimulationOutput::stage_finished(s, r);
@@ -62,6 +69,7 @@ class Observer : public SimulationOutput {
   const engine::ProcessSpec& spec_;
   engine::ScanRectangle area_;
   const ProgressLine& progress_;
+  MechanicsProgress mechanics_;
 };
 
 engine::ProcessRun start_run(ProcessSetup& setup, engine::ProcessObserver& observer,
