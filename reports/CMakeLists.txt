@@ -9,6 +9,7 @@ add_library(dmls_reports STATIC
   campaign_report.cpp
   csv_reader.cpp
   csv_table.cpp
+  display_tables.cpp
   display_units.cpp
   gnuplot.cpp
   hdf5_file.cpp

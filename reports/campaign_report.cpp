@@ -9,6 +9,7 @@
 #include "reports/analysis_files.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/campaign_plots.hpp"
+#include "reports/display_tables.hpp"
 #include "reports/display_units.hpp"
 #include "reports/html_page.hpp"
 #include "reports/plot_section.hpp"
@@ -35,24 +36,14 @@ std::optional<std::size_t> response_index(const CampaignFiles& files, const std:
   return std::nullopt;
 }
 
-/// The rows of a store table with values in display units, one column per header entry.
+/// A store table's rows as display_rows gives them, a dash in an empty cell.
 std::vector<std::vector<std::string>> table_rows(const CampaignFiles& files, const CsvFile& csv,
                                                  const std::vector<std::string>& columns) {
-  std::vector<std::vector<std::string>> rows;
-  for (std::size_t r = 0; r < csv.rows(); ++r) {
-    std::vector<std::string> cells;
-    for (const std::string& c : columns) {
-      double scale = 1.0;
-      for (std::size_t j = 0; j < files.factors.size(); ++j) {
-        if (files.factors[j].key == c) scale = files.factor_unit(j).scale;
-      }
-      if (const auto k = response_index(files, c)) scale = files.response_unit(*k).scale;
-      const double number = csv.number(r, c);
-      cells.push_back(std::isnan(number) && !csv.text(r, c).empty() && csv.text(r, c) != "nan"
-                          ? csv.text(r, c)
-                          : shown(number * scale));
+  std::vector<std::vector<std::string>> rows = display_rows(files, csv, columns);
+  for (auto& row : rows) {
+    for (std::string& cell : row) {
+      if (cell.empty()) cell = "–";
     }
-    rows.push_back(std::move(cells));
   }
   return rows;
 }
@@ -61,12 +52,8 @@ std::vector<std::string> column_labels(const CampaignFiles& files,
                                        const std::vector<std::string>& columns) {
   std::vector<std::string> labels;
   for (const std::string& c : columns) {
-    std::string label = c;
-    for (std::size_t j = 0; j < files.factors.size(); ++j) {
-      if (files.factors[j].key == c) label = labelled(c, files.factor_unit(j));
-    }
-    if (const auto k = response_index(files, c)) label = labelled(c, files.response_unit(*k));
-    labels.push_back(label);
+    const std::optional<DisplayUnit> unit = column_unit(files, c);
+    labels.push_back(unit ? labelled(c, *unit) : c);
   }
   return labels;
 }
@@ -500,6 +487,7 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   ReportOutcome outcome;
   const std::optional<SurrogateRecords> surrogates = read_surrogate_records(directory);
   const std::optional<OptimumRecord> optimum = read_optimum_record(directory);
+  write_display_tables(files);
   HtmlPage page(
       fmt::format("Campaign report: {}", files.manifest.value("campaign", std::string())));
   add_purpose(page, files, options);

@@ -144,6 +144,26 @@ TEST_F(ReportOfACampaign, TheHtmlEmbedsEveryPictureAndReferencesNothingElse) {
   EXPECT_NE(html.find("dmls-study " DMLS_TEST_VERSION), std::string::npos);
 }
 
+TEST_F(ReportOfACampaign, TheTablesForPeopleCarryUnitsAndValuesInThem) {
+  using dmls::reports::CsvFile;
+  const CsvFile results = CsvFile::read(store() / "results.csv");
+  const CsvFile shown = CsvFile::read(store() / "tables" / "results.csv");
+  ASSERT_EQ(shown.rows(), results.rows());
+  for (const char* column : {"laser.power [W]", "laser.speed [mm/s]", "build_rate [mm^2/s]",
+                             "energy_density [J/mm^3]", "temperature_cv", "status"}) {
+    EXPECT_TRUE(shown.has_column(column)) << column;
+  }
+  for (std::size_t r = 0; r < results.rows(); ++r) {
+    EXPECT_NEAR(shown.number(r, "laser.speed [mm/s]"), 1e3 * results.number(r, "laser.speed"),
+                1e-4 * 1e3 * results.number(r, "laser.speed"));
+    EXPECT_NEAR(shown.number(r, "build_rate [mm^2/s]"), 1e6 * results.number(r, "build_rate"),
+                1e-4 * 1e6 * results.number(r, "build_rate"));
+    EXPECT_LE(shown.text(r, "laser.speed [mm/s]").size(), 6u) << "5 significant digits";
+  }
+  EXPECT_TRUE(CsvFile::read(store() / "tables" / "design.csv").has_column("laser.speed [mm/s]"));
+  EXPECT_TRUE(fs::exists(store() / "tables" / "points.csv"));
+}
+
 TEST_F(ReportOfACampaign, ARebuiltReportEqualsTheOneWrittenAtTheEnd) {
   const auto rebuilt = run_dmls("report " + store().string(), root_);
   ASSERT_EQ(rebuilt.exit_code, 0) << rebuilt.err;
