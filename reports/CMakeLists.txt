@@ -4,6 +4,7 @@
 add_library(dmls_reports STATIC
   base64.cpp
   analysis_files.cpp
+  answer.cpp
   campaign_files.cpp
   campaign_plots.cpp
   campaign_report.cpp

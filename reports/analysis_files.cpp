@@ -115,8 +115,9 @@ OptimumRecord optimum_record(const json& file) {
     o.variables.push_back({v.at("name"), v.at("value"), v.at("bound")});
   }
   for (const json& c : file.at("constraints")) {
-    o.constraints.push_back({c.at("name"), c.at("value"), c.at("relation"), c.at("limit"),
-                             c.at("satisfied"), c.at("active")});
+    o.constraints.push_back({c.at("name"), c.value("response", c.at("name").get<std::string>()),
+                             c.value("unit", std::string()), c.at("value"), c.at("relation"),
+                             c.at("limit"), c.at("satisfied"), c.at("active")});
   }
   o.on_bound = names(file.at("on_bound"));
   o.active_constraints = names(file.at("active_constraints"));
@@ -125,19 +126,6 @@ OptimumRecord optimum_record(const json& file) {
   }
   if (file.contains("verification")) o.verification = verification(file.at("verification"));
   return o;
-}
-
-/// The file's record through `read`, a malformed one reported as a ReportError naming it.
-template <typename Record, typename Read>
-std::optional<Record> read_record(const fs::path& file, Read read) {
-  const std::optional<json> text = optional_json(file);
-  if (!text) return std::nullopt;
-  try {
-    return read(*text);
-  } catch (const std::exception& malformed) {  // a missing key, a wrong type, another format
-    throw ReportError(fmt::format("{}: not as docs/campaigns.md describes it: {}", file.string(),
-                                  malformed.what()));
-  }
 }
 
 }  // namespace

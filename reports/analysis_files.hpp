@@ -3,10 +3,15 @@
 // each model record as docs/surrogates.md describes) and optimum.json (docs/campaigns.md), read
 // into plain records. Values stay in SI, as stored.
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "reports/campaign_files.hpp"
+#include "reports/report.hpp"
 
 namespace dmls::reports {
 
@@ -53,7 +58,9 @@ struct OptimumVariable {
 
 struct OptimumConstraint {
   std::string name{};
-  double value = 0.0;  ///< SI, predicted
+  std::string response{};  ///< the limited response (the name in stores written before it)
+  std::string unit{};      ///< its SI unit ("" in stores written before it)
+  double value = 0.0;      ///< SI, predicted
   std::string relation{};
   double limit = 0.0;
   bool satisfied = false;
@@ -105,6 +112,20 @@ struct OptimumRecord {
   std::vector<PredictionAtOptimum> predicted{};
   std::optional<Verification> verification{};
 };
+
+/// The record `read` makes of a JSON file of the store, when the file exists; a malformed one (a
+/// missing key, a wrong type, another format) is reported as a ReportError naming the file.
+template <typename Record, typename Read>
+std::optional<Record> read_record(const std::filesystem::path& file, Read read) {
+  const std::optional<nlohmann::json> text = optional_json(file);
+  if (!text) return std::nullopt;
+  try {
+    return read(*text);
+  } catch (const std::exception& malformed) {
+    throw ReportError(fmt::format("{}: not as docs/campaigns.md describes it: {}", file.string(),
+                                  malformed.what()));
+  }
+}
 
 /// surrogate.json in `directory`, when it exists. Throws ReportError naming the file and the
 /// key when it is malformed or of another format.

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "reports/analysis_files.hpp"
+#include "reports/answer.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/campaign_plots.hpp"
 #include "reports/display_tables.hpp"
@@ -56,6 +57,28 @@ std::vector<std::string> column_labels(const CampaignFiles& files,
     labels.push_back(unit ? labelled(c, *unit) : c);
   }
   return labels;
+}
+
+/// The answer first: what to set, what it gives, what decides it and what limits the trust in
+/// it, composed from optimum.json as the end of the run prints it.
+void add_answer(HtmlPage& page, const CampaignFiles& files, const std::optional<Answer>& answer) {
+  page.heading("Answer");
+  if (!answer) {
+    page.notice(files.intent.objective
+                    ? "No optimum was computed yet (optimum.json is absent)."
+                    : "The campaign file sets no optimize.objective, so there is no "
+                      "recommendation; the results are below.");
+    return;
+  }
+  std::vector<std::pair<std::string, std::string>> terms;
+  for (const AnswerStatement& s : answer->statements) terms.emplace_back(s.label, s.text);
+  page.definitions(terms);
+  if (answer->warnings.empty()) {
+    page.paragraph(
+        "Nothing found limits the trust in this answer (docs/campaigns.md lists what "
+        "is checked).");
+  }
+  for (const std::string& w : answer->warnings) page.notice("Warning: " + w + ".");
 }
 
 void add_purpose(HtmlPage& page, const CampaignFiles& files, const ReportOptions& options) {
@@ -290,12 +313,13 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
   page.table({"factor", "optimum", "position (varied: lower, upper or interior bound)"}, rows);
   rows.clear();
   for (const OptimumConstraint& c : optimum->constraints) {
-    rows.push_back({c.name, shown(c.value), c.relation + " " + shown(c.limit),
+    rows.push_back({c.response, shown_in(c.value, c.unit),
+                    relation_words(c.relation) + " " + shown_in(c.limit, c.unit),
                     c.satisfied ? "yes" : "no", c.active ? "yes" : "no"});
   }
   if (!rows.empty()) {
-    page.paragraph("Constraints at the optimum, on the surrogates' predictions (SI units).");
-    page.table({"constraint", "predicted", "limit", "satisfied", "active"}, rows);
+    page.paragraph("Constraints at the optimum, on the surrogates' predictions.");
+    page.table({"constraint on", "predicted", "limit", "satisfied", "active"}, rows);
   }
   rows.clear();
   for (const PredictionAtOptimum& p : optimum->predicted) {
@@ -490,6 +514,7 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   write_display_tables(files);
   HtmlPage page(
       fmt::format("Campaign report: {}", files.manifest.value("campaign", std::string())));
+  add_answer(page, files, read_answer(directory));
   add_purpose(page, files, options);
   add_tables(page, files);
   add_problems(page, files);

@@ -40,6 +40,7 @@ add_executable(dmls_tests
   reports/test_html_page.cpp
   reports/test_plot_folder.cpp
   reports/test_vtk_polydata.cpp
+  reports/test_answer.cpp
   reports/test_display_tables.cpp
   cli/test_command_line.cpp
 )

@@ -1,6 +1,5 @@
 #include "campaign/campaign_analysis.hpp"
 
-#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -14,7 +13,7 @@
 #include "campaign/sensitivity_tables.hpp"
 #include "campaign/surrogate_tables.hpp"
 #include "optimizer/optimum_interval.hpp"
-#include "reports/display_units.hpp"
+#include "reports/answer.hpp"
 
 namespace dmls::campaign {
 
@@ -68,52 +67,11 @@ std::string csv_text(const reports::CsvTable& table) {
 constexpr int kIntervalResamples = 200;
 constexpr double kIntervalLevel = 0.95;
 
-/// A value in the unit a person reads it in (mm, mm/s, W, ...).
-std::string in_display_unit(double si_value, const std::string& si_unit) {
-  const reports::DisplayUnit unit = reports::display_unit(si_unit);
-  const std::string number = fmt::format("{:.4g}", si_value * unit.scale);
-  return unit.unit.empty() ? number : number + " " + unit.unit;
-}
-
 std::string unit_of(const Plan& plan, const std::string& key) {
   for (const Factor& f : plan.factors) {
     if (f.key == key) return f.unit;
   }
   return "";
-}
-
-void report_optimum(const AnalysisSettings& settings, const Plan& plan,
-                    const optimizer::OptimisationResult& optimum,
-                    const optimizer::OptimumInterval& interval) {
-  std::string where;
-  for (const optimizer::VariableResult& v : optimum.variables) {
-    const std::string unit = unit_of(plan, v.name);
-    where +=
-        fmt::format("{}{} = {}", where.empty() ? "" : ", ", v.name, in_display_unit(v.value, unit));
-    for (const optimizer::VariableInterval& i : interval.variables) {
-      if (i.name != v.name || !std::isfinite(i.low)) continue;
-      const reports::DisplayUnit shown = reports::display_unit(unit);
-      where += fmt::format(" ({:.0f} % interval {:.4g}-{:.4g}{})", 100 * interval.level,
-                           i.low * shown.scale, i.high * shown.scale,
-                           shown.unit.empty() ? "" : " " + shown.unit);
-    }
-    if (v.bound != optimizer::BoundStatus::interior) {
-      where += fmt::format(" [{} bound]", optimizer::to_string(v.bound));
-    }
-  }
-  spdlog::info("optimum of {}: {:.6g} predicted at {}{}", *settings.objective, optimum.objective,
-               where, optimum.feasible ? "" : " — the constraints cannot all be met");
-  for (const optimizer::ConstraintResult& c : optimum.constraints) {
-    spdlog::info("  constraint {}: {:.6g} (limit {:.6g}){}{}", c.name, c.value, c.limit,
-                 c.satisfied ? "" : " violated", c.active ? ", active" : "");
-  }
-  for (const optimizer::VariableResult& v : optimum.variables) {
-    if (v.bound == optimizer::BoundStatus::interior) continue;
-    spdlog::warn(
-        "the optimum lies on the {} bound of {}: the best setting may lie beyond the "
-        "design's range; widen the range",
-        optimizer::to_string(v.bound), v.name);
-  }
 }
 
 nlohmann::json interval_json(const Plan& plan, const optimizer::OptimumInterval& interval) {
@@ -135,7 +93,22 @@ nlohmann::json interval_json(const Plan& plan, const optimizer::OptimumInterval&
       {"variables", variables}};
 }
 
-/// Returns the optimum (every factor), through which the surrogate tables are drawn.
+/// optimum.json's record: the optimum with its interval and, when it has run, the verification,
+/// and the answer composed from them (reports/answer.hpp).
+nlohmann::json optimum_record(const config::Config& config, const AnalysisSettings& settings,
+                              const Plan& plan, const ResponseFits& fits,
+                              const optimizer::OptimisationResult& optimum,
+                              const optimizer::OptimumInterval& interval,
+                              std::optional<int> verification, const Records& records) {
+  nlohmann::json record =
+      optimum_json(config, settings, plan, fits, optimum, verification, records);
+  record["interval"] = interval_json(plan, interval);
+  record["answer"] = reports::compose_answer(record).to_json();
+  return record;
+}
+
+/// Returns the optimum (every factor), through which the surrogate tables are drawn. The answer
+/// itself is printed when the run ends (study/cli), after the report.
 Eigen::VectorXd optimise_and_verify(const config::Config& config, const AnalysisSettings& settings,
                                     Plan& plan, const Records& records, const CampaignStore& store,
                                     const ResponseFits& fits, const RunAddedPoints& run_added) {
@@ -147,45 +120,22 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
       optimizer::optimum_interval(*objective, problem.space, settings.sense, problem.constraints,
                                   settings.optimiser, kIntervalResamples, settings.optimiser.seed,
                                   kIntervalLevel, optimizer::refit_anew(objective));
-  report_optimum(settings, plan, optimum, interval);
   std::optional<int> verification;
   if (settings.verify) {
     const Eigen::VectorXd point = verification_point(plan, optimum);
     verification = stored_verification(plan, point);
     if (!verification) {
       verification = plan.add(point.transpose(), {PointKind::verification, 0});
-      spdlog::info("verifying the optimum: point {}", *verification);
+      // Where the run goes while the verification runs: the settings as the answer states them.
+      const reports::Answer predicted = reports::compose_answer(
+          optimum_record(config, settings, plan, fits, optimum, interval, std::nullopt, records));
+      spdlog::info("verifying the optimum at {}: point {}", predicted.statements.front().text,
+                   *verification);
       run_added(*verification, 1);
     }
   }
-  nlohmann::json record =
-      optimum_json(config, settings, plan, fits, optimum, verification, records);
-  record["interval"] = interval_json(plan, interval);
-  if (verification && record["verification"].contains("comparison")) {
-    const auto& objective = record["verification"]["comparison"][*settings.objective];
-    const int n = objective["simulated_n"].get<int>();
-    const std::string interval =
-        n >= 2 ? fmt::format(" ± {:.3g} (95 %, {} replicates)",
-                             objective["simulated_interval_95"].get<double>(), n)
-               : "";
-    spdlog::info("verification of {}: predicted {:.6g} ± {:.3g}, simulated {:.6g}{}",
-                 *settings.objective, objective["predicted"].get<double>(),
-                 objective["sd"].get<double>(), objective["simulated"].get<double>(), interval);
-  }
-  if (record.contains("better_point_run")) {
-    const auto& better = record["better_point_run"];
-    const bool significant = better["significant"].get<bool>();
-    spdlog::log(
-        significant || better["p_value"].is_null() ? spdlog::level::warn : spdlog::level::info,
-        "point {} already run is better than the verified optimum: {} {:.6g} against "
-        "{:.6g}{}",
-        better["id"].get<int>(), *settings.objective, better["mean"].get<double>(),
-        better["verification_mean"].get<double>(),
-        better["p_value"].is_null()
-            ? " (no replicates: its significance is unknown)"
-            : fmt::format(" (one-sided p = {:.3g}: {})", better["p_value"].get<double>(),
-                          significant ? "significant" : "within the noise"));
-  }
+  const nlohmann::json record =
+      optimum_record(config, settings, plan, fits, optimum, interval, verification, records);
   store.write_file("optimum.json", record.dump(1) + "\n");
   return optimum.point;
 }

@@ -7,6 +7,7 @@
 
 #include "campaign/better_point.hpp"
 #include "campaign/point_means.hpp"
+#include "campaign/replicates.hpp"
 #include "campaign/responses.hpp"
 
 namespace dmls::campaign {
@@ -31,11 +32,53 @@ optimizer::PointFunction derived_column(const config::Config& config, const Plan
   };
 }
 
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
+
+/// The name of the NLopt constraint of one limit on a response, as optimum.json records it.
+std::string limit_name(const std::string& response, Relation relation) {
+  return response + (relation == Relation::at_least ? " >= limit" : " <= limit");
+}
+
 /// One NLopt constraint per limit: a window [min, max] is two.
 void add_limits(const ResponseConstraint& c, const optimizer::PointFunction& value,
                 std::vector<Constraint>& out) {
-  if (c.min) out.push_back({c.response + " >= limit", value, Relation::at_least, *c.min});
-  if (c.max) out.push_back({c.response + " <= limit", value, Relation::at_most, *c.max});
+  if (c.min)
+    out.push_back({limit_name(c.response, Relation::at_least), value, Relation::at_least, *c.min});
+  if (c.max)
+    out.push_back({limit_name(c.response, Relation::at_most), value, Relation::at_most, *c.max});
+}
+
+/// Each constraint of optimum.json with the response it limits and that response's SI unit, so
+/// that a reader can show it in the response's display unit.
+void name_constrained_responses(const AnalysisSettings& settings, nlohmann::json& constraints) {
+  for (nlohmann::json& c : constraints) {
+    for (const ResponseConstraint& limit : settings.constraints) {
+      if (c["name"] != limit_name(limit.response, Relation::at_least) &&
+          c["name"] != limit_name(limit.response, Relation::at_most)) {
+        continue;
+      }
+      c["response"] = limit.response;
+      c["unit"] = find_response(limit.response)->unit;
+    }
+  }
+}
+
+/// The objective's surrogate as the answer judges it: its leave-one-out Q², the points it was
+/// fitted to, and the noise of one run against the factors' effect (response_models.hpp).
+nlohmann::json objective_model_json(const config::Config& config, const ResponseModel& model) {
+  const optimizer::Validation& loo = model.model->leave_one_out();
+  nlohmann::json noise = {{"noise_sd", model.noise.summary.noise_sd},
+                          {"signal_sd", model.noise.summary.signal_sd},
+                          {"distinguishable", model.noise.distinguishable}};
+  if (model.noise.anova) noise["anova_p"] = model.noise.anova->p_value;
+  return {{"model", model.model->name()},
+          {"points", model.model->data().size()},
+          {"loo_q2", number_or_null(loo.q2)},
+          {"loo_rmse", number_or_null(loo.rmse)},
+          {"replicates", read_replicates(config).count},
+          {"noise", noise}};
 }
 
 const ResponseModel& model_of(const config::Config& config, const ResponseFits& fits,
@@ -43,10 +86,6 @@ const ResponseModel& model_of(const config::Config& config, const ResponseFits& 
   const ResponseModel* model = fits.find(response);
   if (model == nullptr) reject_at(config, key, fmt::format("{} has no surrogate", response));
   return *model;
-}
-
-nlohmann::json number_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
 }
 
 /// The verification's record: every replicate's simulation of the optimum, their mean (with its
@@ -190,6 +229,8 @@ nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings
   }
   record["on_bound"] = on_bound;
   record["active_constraints"] = active;
+  name_constrained_responses(settings, record["constraints"]);
+  record["objective_model"] = objective_model_json(config, *fits.find(*settings.objective));
   nlohmann::json predicted = nlohmann::json::object();
   for (const ResponseModel& m : fits.models) {
     const optimizer::Prediction p = m.model->predict(optimum.point.transpose());

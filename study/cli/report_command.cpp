@@ -2,7 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <iostream>
+
 #include "cli/command_line.hpp"
+#include "reports/answer.hpp"
 #include "reports/report.hpp"
 
 #ifndef DMLS_VERSION
@@ -10,6 +13,20 @@
 #endif
 
 namespace dmls::cli {
+
+namespace {
+
+/// The campaign's answer on standard output, the last thing a run prints: it is the result, so
+/// --quiet, which silences the log, keeps it.
+void print_answer(const std::filesystem::path& directory) {
+  const std::optional<reports::Answer> answer = reports::read_answer(directory);
+  if (!answer) return;
+  std::cout << "The answer (" << (directory / "optimum.json").string() << "):\n";
+  for (const std::string& line : answer->lines()) std::cout << "  " << line << '\n';
+  std::cout << std::flush;
+}
+
+}  // namespace
 
 int write_report_logged(const std::filesystem::path& directory) {
   try {
@@ -20,6 +37,7 @@ int write_report_logged(const std::filesystem::path& directory) {
       spdlog::warn("report: plot skipped: {}", skipped);
     }
     if (!outcome.html.empty()) spdlog::info("wrote {}", outcome.html.string());
+    print_answer(directory);
     return kSuccess;
   } catch (const reports::ReportError& bad_directory) {
     spdlog::error("{}", bad_directory.what());

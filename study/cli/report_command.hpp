@@ -1,7 +1,7 @@
 #pragma once
 // `dmls-study report DIR`, and the report written when `simulate` or a campaign run ends: writes
-// the report of an output directory (reports/report.hpp) and logs what it wrote and which plots
-// it skipped.
+// the report of an output directory (reports/report.hpp), logs what it wrote and which plots it
+// skipped, and ends with the campaign's answer (reports/answer.hpp) when it has an optimum.
 
 #include <filesystem>
 

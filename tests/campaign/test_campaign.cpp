@@ -500,6 +500,12 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   EXPECT_LE(high, 1.0);
   EXPECT_NE(first.err.find("laser.speed = "), std::string::npos) << first.err;
   EXPECT_NE(first.err.find(" mm/s (95 % interval "), std::string::npos) << first.err;
+  // The run ends with the answer, in the factors' input units and the constraint's words.
+  EXPECT_NE(first.out.find("The answer ("), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("laser.power = 200 W (fixed)"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("limits: energy_density at most 150 J/mm³ ("), std::string::npos)
+      << first.out;
+  EXPECT_EQ(constraint["unit"], "J/m^3");
 
   // predict rebuilds the model from surrogate.json alone; at the optimum (its default) it must
   // give the optimiser's objective.

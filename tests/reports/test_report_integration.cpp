@@ -18,6 +18,8 @@
 
 #include "campaign/tiny_campaign.hpp"
 #include "reports/csv_reader.hpp"
+#include "reports/display_units.hpp"
+#include "reports/html_page.hpp"
 #include "support/executable.hpp"
 #include "support/vtk_checks.hpp"
 
@@ -61,6 +63,7 @@ class ReportOfACampaign : public ::testing::Test {
         "--threads 2 " + (root_ / "tiny.toml").string() + " -o " + store().string(), root_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     end_of_campaign_html_ = slurp(store() / "report.html");
+    end_of_campaign_out_ = run.out;
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   static fs::path store() { return root_ / "store"; }
@@ -74,9 +77,11 @@ class ReportOfACampaign : public ::testing::Test {
 
   static fs::path root_;
   static std::string end_of_campaign_html_;
+  static std::string end_of_campaign_out_;  ///< what the campaign's run printed on stdout
 };
 fs::path ReportOfACampaign::root_;
 std::string ReportOfACampaign::end_of_campaign_html_;
+std::string ReportOfACampaign::end_of_campaign_out_;
 
 /// The PNG files of a plot folder (not descending into sub-folders).
 std::vector<fs::path> pictures(const fs::path& folder) {
@@ -131,7 +136,7 @@ TEST_F(ReportOfACampaign, TheHtmlEmbedsEveryPictureAndReferencesNothingElse) {
   EXPECT_EQ(occurrences(html, "href="), 0u);
   for (const std::string section :
        {"Purpose and inputs", "Design", "Results", "Failed points and warnings", "Model quality",
-        "leave-one-out Q²", "Models compared", "Optimum and verification", "build_rate &gt;= limit",
+        "leave-one-out Q²", "Models compared", "Optimum and verification", "at least 50 mm²/s",
         "Verification: point 5 (done)", "(simulated − predicted) / σ",
         "Leave-one-out check of the surrogate of temperature_cv",
         "Response surface of temperature_cv",
@@ -142,6 +147,65 @@ TEST_F(ReportOfACampaign, TheHtmlEmbedsEveryPictureAndReferencesNothingElse) {
   }
   EXPECT_EQ(html.find("absent"), std::string::npos) << "no analysis file may be missing";
   EXPECT_NE(html.find("dmls-study " DMLS_TEST_VERSION), std::string::npos);
+}
+
+nlohmann::json optimum_json(const fs::path& store) {
+  return nlohmann::json::parse(slurp(store / "optimum.json"));
+}
+
+TEST_F(ReportOfACampaign, TheRunEndsWithTheAnswerInTheFactorsInputUnits) {
+  const std::string& out = end_of_campaign_out_;
+  const std::size_t at = out.rfind("The answer (");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::string answer = out.substr(at);
+  const nlohmann::json optimum = optimum_json(store());
+  using dmls::reports::rounded;
+  const std::string power = rounded(optimum["point"]["laser.power"].get<double>(), 3);
+  const std::string speed = rounded(1e3 * optimum["point"]["laser.speed"].get<double>(), 3);
+  for (const std::string& expected : std::vector<std::string>{
+           "\n  recommended settings: laser.power = " + power + " W",
+           ", laser.speed = " + speed + " mm/s (95 % interval ", "\n  predicted temperature_cv: ",
+           "\n  verification: point 5, ", "\n  limits: build_rate at least 50 mm²/s (",
+           "\n  surrogate of temperature_cv: ", "leave-one-out Q² ", "\n  noise: "}) {
+    EXPECT_NE(answer.find(expected), std::string::npos) << expected << " not in\n" << answer;
+  }
+  // The screen says what optimum.json's answer says, statement by statement, and ends with it.
+  for (const auto& s : optimum["answer"]["statements"]) {
+    const std::string line =
+        "  " + s["label"].get<std::string>() + ": " + s["text"].get<std::string>() + "\n";
+    EXPECT_NE(answer.find(line), std::string::npos) << line << " not in\n" << answer;
+  }
+  const std::size_t last = answer.rfind("\n  warning");
+  ASSERT_NE(last, std::string::npos) << answer;
+  EXPECT_EQ(answer.find('\n', last + 1), answer.size() - 1) << "the answer is the last line";
+}
+
+TEST_F(ReportOfACampaign, OptimumJsonCarriesTheAnswerWithUnits) {
+  const nlohmann::json optimum = optimum_json(store());
+  const nlohmann::json& settings = optimum.at("answer").at("settings");
+  ASSERT_EQ(settings.size(), 2u);
+  EXPECT_EQ(settings[0]["factor"], "laser.power");
+  EXPECT_EQ(settings[0]["unit"], "W");
+  EXPECT_EQ(settings[1]["factor"], "laser.speed");
+  EXPECT_EQ(settings[1]["unit"], "mm/s");
+  EXPECT_DOUBLE_EQ(settings[1]["value"].get<double>(),
+                   1e3 * optimum["point"]["laser.speed"].get<double>());
+  EXPECT_EQ(optimum["constraints"][0]["response"], "build_rate");
+  EXPECT_EQ(optimum["constraints"][0]["unit"], "m^2/s");
+  EXPECT_TRUE(optimum["objective_model"]["loo_q2"].is_number()) << optimum.dump(1);
+  EXPECT_EQ(optimum["objective_model"]["points"], kDesignAndRefinementPoints);
+}
+
+TEST_F(ReportOfACampaign, TheReportOpensWithTheAnswer) {
+  const std::string& html = end_of_campaign_html_;
+  const std::size_t answer = html.find("<h2>Answer</h2>");
+  const std::size_t inputs = html.find("Purpose and inputs");
+  ASSERT_NE(answer, std::string::npos);
+  EXPECT_LT(answer, inputs) << "the answer comes before the inputs";
+  for (const auto& s : optimum_json(store())["answer"]["statements"]) {
+    const std::size_t at = html.find(dmls::reports::html_escaped(s["text"].get<std::string>()));
+    EXPECT_LT(at, inputs) << s["text"];
+  }
 }
 
 TEST_F(ReportOfACampaign, TheTablesForPeopleCarryUnitsAndValuesInThem) {
