@@ -20,12 +20,6 @@ std::optional<double> number_or_null(const json& value) {
   return value.get<double>();
 }
 
-std::vector<std::string> names(const json& list) {
-  std::vector<std::string> out;
-  for (const json& name : list) out.push_back(name.get<std::string>());
-  return out;
-}
-
 std::string kriging_details(const json& model) {
   const json& kriging = model.at("kriging");
   const json& factors = model.at("factors");
@@ -119,8 +113,6 @@ OptimumRecord optimum_record(const json& file) {
                              c.value("unit", std::string()), c.at("value"), c.at("relation"),
                              c.at("limit"), c.at("satisfied"), c.at("active")});
   }
-  o.on_bound = names(file.at("on_bound"));
-  o.active_constraints = names(file.at("active_constraints"));
   for (const auto& [name, p] : file.at("predicted").items()) {
     o.predicted.push_back({name, p.at("unit"), p.at("mean"), p.at("sd")});
   }

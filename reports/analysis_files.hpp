@@ -107,8 +107,6 @@ struct OptimumRecord {
   std::vector<std::pair<std::string, double>> point{};  ///< every factor, SI
   std::vector<OptimumVariable> variables{};
   std::vector<OptimumConstraint> constraints{};
-  std::vector<std::string> on_bound{};
-  std::vector<std::string> active_constraints{};
   std::vector<PredictionAtOptimum> predicted{};
   std::optional<Verification> verification{};
 };

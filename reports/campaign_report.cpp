@@ -237,23 +237,6 @@ std::string shown_factor(const CampaignFiles& files, const std::string& key, dou
   return j == files.factors.end() ? shown(si_value) : shown_in(si_value, j->unit);
 }
 
-/// Where the optimum lies, in words: on a bound of the design, on a constraint, or inside.
-std::string optimum_position(const OptimumRecord& optimum) {
-  std::string where;
-  for (const OptimumVariable& v : optimum.variables) {
-    if (v.bound != "interior") {
-      where += fmt::format("{}{} is at its {} bound", where.empty() ? "" : "; ", v.name, v.bound);
-    }
-  }
-  for (const std::string& c : optimum.active_constraints) {
-    where += fmt::format("{}the constraint {} is active", where.empty() ? "" : "; ", c);
-  }
-  if (where.empty()) return "The optimum lies inside the design space and on no constraint.";
-  return "The optimum lies on the edge of what is allowed: " + where +
-         ". A bound says the design space could be widened; an active constraint decides the "
-         "answer.";
-}
-
 /// The SI unit of a response predicted at the optimum ("" when it is not among them).
 std::string unit_at_optimum(const OptimumRecord& optimum, const std::string& response) {
   for (const PredictionAtOptimum& p : optimum.predicted) {
@@ -300,7 +283,6 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
                              optimum->sense == "maximize" ? "maximum" : "minimum",
                              optimum->objective, shown(optimum->objective_value),
                              optimum->feasible ? "" : "; the constraints cannot all be met there"));
-  page.paragraph(optimum_position(*optimum));
   std::vector<std::vector<std::string>> rows;
   for (const auto& [key, value] : optimum->point) {
     const auto variable =

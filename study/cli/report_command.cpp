@@ -17,12 +17,16 @@ namespace dmls::cli {
 namespace {
 
 /// The campaign's answer on standard output, the last thing a run prints: it is the result, so
-/// --quiet, which silences the log, keeps it.
+/// --quiet, which silences the log, keeps it. The debug lines put it in campaign.log too (the
+/// terminal shows the log from info up).
 void print_answer(const std::filesystem::path& directory) {
   const std::optional<reports::Answer> answer = reports::read_answer(directory);
   if (!answer) return;
   std::cout << "The answer (" << (directory / "optimum.json").string() << "):\n";
-  for (const std::string& line : answer->lines()) std::cout << "  " << line << '\n';
+  for (const std::string& line : answer->lines()) {
+    std::cout << "  " << line << '\n';
+    spdlog::debug("answer: {}", line);
+  }
   std::cout << std::flush;
 }
 

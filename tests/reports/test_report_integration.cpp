@@ -356,6 +356,10 @@ TEST_F(ReportOfACampaign, AStoreWithoutTheAnalysisSaysSo) {
                              "No sensitivity analysis was made (sensitivity.csv is absent)"}) {
     EXPECT_NE(html.find(notice), std::string::npos) << notice;
   }
+  EXPECT_LT(html.find("No optimum was computed yet (optimum.json is absent)"),
+            html.find("Purpose and inputs"))
+      << "the answer's place says why it is empty";
+  EXPECT_EQ(run.out.find("The answer"), std::string::npos) << run.out;
   EXPECT_FALSE(fs::exists(dir / "plots" / "loo_parity_temperature_cv.png"));
 }
 
