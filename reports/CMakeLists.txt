@@ -4,11 +4,13 @@
 add_library(dmls_reports STATIC
   base64.cpp
   analysis_files.cpp
+  answer.cpp
   campaign_files.cpp
   campaign_plots.cpp
   campaign_report.cpp
   csv_reader.cpp
   csv_table.cpp
+  display_tables.cpp
   display_units.cpp
   gnuplot.cpp
   hdf5_file.cpp

@@ -7,8 +7,10 @@
 #include <set>
 
 #include "reports/analysis_files.hpp"
+#include "reports/answer.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/campaign_plots.hpp"
+#include "reports/display_tables.hpp"
 #include "reports/display_units.hpp"
 #include "reports/html_page.hpp"
 #include "reports/plot_section.hpp"
@@ -35,24 +37,14 @@ std::optional<std::size_t> response_index(const CampaignFiles& files, const std:
   return std::nullopt;
 }
 
-/// The rows of a store table with values in display units, one column per header entry.
+/// A store table's rows as display_rows gives them, a dash in an empty cell.
 std::vector<std::vector<std::string>> table_rows(const CampaignFiles& files, const CsvFile& csv,
                                                  const std::vector<std::string>& columns) {
-  std::vector<std::vector<std::string>> rows;
-  for (std::size_t r = 0; r < csv.rows(); ++r) {
-    std::vector<std::string> cells;
-    for (const std::string& c : columns) {
-      double scale = 1.0;
-      for (std::size_t j = 0; j < files.factors.size(); ++j) {
-        if (files.factors[j].key == c) scale = files.factor_unit(j).scale;
-      }
-      if (const auto k = response_index(files, c)) scale = files.response_unit(*k).scale;
-      const double number = csv.number(r, c);
-      cells.push_back(std::isnan(number) && !csv.text(r, c).empty() && csv.text(r, c) != "nan"
-                          ? csv.text(r, c)
-                          : shown(number * scale));
+  std::vector<std::vector<std::string>> rows = display_rows(files, csv, columns);
+  for (auto& row : rows) {
+    for (std::string& cell : row) {
+      if (cell.empty()) cell = "–";
     }
-    rows.push_back(std::move(cells));
   }
   return rows;
 }
@@ -61,14 +53,32 @@ std::vector<std::string> column_labels(const CampaignFiles& files,
                                        const std::vector<std::string>& columns) {
   std::vector<std::string> labels;
   for (const std::string& c : columns) {
-    std::string label = c;
-    for (std::size_t j = 0; j < files.factors.size(); ++j) {
-      if (files.factors[j].key == c) label = labelled(c, files.factor_unit(j));
-    }
-    if (const auto k = response_index(files, c)) label = labelled(c, files.response_unit(*k));
-    labels.push_back(label);
+    const std::optional<DisplayUnit> unit = column_unit(files, c);
+    labels.push_back(unit ? labelled(c, *unit) : c);
   }
   return labels;
+}
+
+/// The answer first: what to set, what it gives, what decides it and what limits the trust in
+/// it, composed from optimum.json as the end of the run prints it.
+void add_answer(HtmlPage& page, const CampaignFiles& files, const std::optional<Answer>& answer) {
+  page.heading("Answer");
+  if (!answer) {
+    page.notice(files.intent.objective
+                    ? "No optimum was computed yet (optimum.json is absent)."
+                    : "The campaign file sets no optimize.objective, so there is no "
+                      "recommendation; the results are below.");
+    return;
+  }
+  std::vector<std::pair<std::string, std::string>> terms;
+  for (const AnswerStatement& s : answer->statements) terms.emplace_back(s.label, s.text);
+  page.definitions(terms);
+  if (answer->warnings.empty()) {
+    page.paragraph(
+        "Nothing found limits the trust in this answer (docs/campaigns.md lists what "
+        "is checked).");
+  }
+  for (const std::string& w : answer->warnings) page.notice("Warning: " + w + ".");
 }
 
 void add_purpose(HtmlPage& page, const CampaignFiles& files, const ReportOptions& options) {
@@ -227,23 +237,6 @@ std::string shown_factor(const CampaignFiles& files, const std::string& key, dou
   return j == files.factors.end() ? shown(si_value) : shown_in(si_value, j->unit);
 }
 
-/// Where the optimum lies, in words: on a bound of the design, on a constraint, or inside.
-std::string optimum_position(const OptimumRecord& optimum) {
-  std::string where;
-  for (const OptimumVariable& v : optimum.variables) {
-    if (v.bound != "interior") {
-      where += fmt::format("{}{} is at its {} bound", where.empty() ? "" : "; ", v.name, v.bound);
-    }
-  }
-  for (const std::string& c : optimum.active_constraints) {
-    where += fmt::format("{}the constraint {} is active", where.empty() ? "" : "; ", c);
-  }
-  if (where.empty()) return "The optimum lies inside the design space and on no constraint.";
-  return "The optimum lies on the edge of what is allowed: " + where +
-         ". A bound says the design space could be widened; an active constraint decides the "
-         "answer.";
-}
-
 /// The SI unit of a response predicted at the optimum ("" when it is not among them).
 std::string unit_at_optimum(const OptimumRecord& optimum, const std::string& response) {
   for (const PredictionAtOptimum& p : optimum.predicted) {
@@ -290,7 +283,6 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
                              optimum->sense == "maximize" ? "maximum" : "minimum",
                              optimum->objective, shown(optimum->objective_value),
                              optimum->feasible ? "" : "; the constraints cannot all be met there"));
-  page.paragraph(optimum_position(*optimum));
   std::vector<std::vector<std::string>> rows;
   for (const auto& [key, value] : optimum->point) {
     const auto variable =
@@ -303,12 +295,13 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
   page.table({"factor", "optimum", "position (varied: lower, upper or interior bound)"}, rows);
   rows.clear();
   for (const OptimumConstraint& c : optimum->constraints) {
-    rows.push_back({c.name, shown(c.value), c.relation + " " + shown(c.limit),
+    rows.push_back({c.response, shown_in(c.value, c.unit),
+                    relation_words(c.relation) + " " + shown_in(c.limit, c.unit),
                     c.satisfied ? "yes" : "no", c.active ? "yes" : "no"});
   }
   if (!rows.empty()) {
-    page.paragraph("Constraints at the optimum, on the surrogates' predictions (SI units).");
-    page.table({"constraint", "predicted", "limit", "satisfied", "active"}, rows);
+    page.paragraph("Constraints at the optimum, on the surrogates' predictions.");
+    page.table({"constraint on", "predicted", "limit", "satisfied", "active"}, rows);
   }
   rows.clear();
   for (const PredictionAtOptimum& p : optimum->predicted) {
@@ -500,8 +493,10 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   ReportOutcome outcome;
   const std::optional<SurrogateRecords> surrogates = read_surrogate_records(directory);
   const std::optional<OptimumRecord> optimum = read_optimum_record(directory);
+  write_display_tables(files);
   HtmlPage page(
       fmt::format("Campaign report: {}", files.manifest.value("campaign", std::string())));
+  add_answer(page, files, read_answer(directory));
   add_purpose(page, files, options);
   add_tables(page, files);
   add_problems(page, files);
