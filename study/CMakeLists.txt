@@ -8,6 +8,7 @@ add_library(dmls_study STATIC
   campaign/campaign_optimum.cpp
   campaign/campaign_jobs.cpp
   campaign/campaign_plan.cpp
+  campaign/campaign_cost.cpp
   campaign/campaign_runner.cpp
   campaign/campaign_store.cpp
   campaign/design_checks.cpp

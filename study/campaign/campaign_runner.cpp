@@ -14,6 +14,7 @@
 #include <set>
 
 #include "campaign/campaign_analysis.hpp"
+#include "campaign/campaign_cost.hpp"
 #include "campaign/campaign_jobs.hpp"
 #include "campaign/design_checks.hpp"
 #include "campaign/interruption.hpp"
@@ -35,6 +36,20 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// "0.19 s", "45 s", "3.2 min", "1.5 h": a duration as a person reads it.
+std::string duration_text(double seconds) {
+  if (seconds < 10.0) return fmt::format("{:.2g} s", seconds);
+  if (seconds < 120.0) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 7200.0) return fmt::format("{:.1f} min", seconds / 60.0);
+  return fmt::format("{:.1f} h", seconds / 3600.0);
+}
+
+/// The threads each of `jobs` concurrent jobs gets, as the executors share them.
+int threads_each(int threads, std::size_t jobs) {
+  const int workers = std::max(1, std::min(threads, static_cast<int>(jobs)));
+  return std::max(1, threads / workers);
 }
 
 /// Extra points for a Latin-hypercube campaign asked for more samples than it ran: a maximin
@@ -255,7 +270,21 @@ class Run {
       }
       missing.push_back(std::move(bed));
     }
+    if (missing.empty()) return;
+    // The estimate --dry-run gives, logged beside what the beds took, so that their ratio on
+    // this machine can be checked (campaign.log).
+    const BedCost estimate = probe_bed_cost(job_config(config_, missing.front()),
+                                            threads_each(options_.threads, missing.size()));
+    spdlog::info("estimated: about {} per bed ({:.3g} particle-steps/s measured now)",
+                 duration_text(estimate.seconds), estimate.particle_steps_per_second);
+    const auto start = Clock::now();
     const BedFailures failures = executor_.make_beds(store_, missing);
+    const double took = seconds_since(start);
+    const double rounds = std::ceil(static_cast<double>(missing.size()) /
+                                    std::min<double>(options_.threads, missing.size()));
+    spdlog::info("{} bed(s) took {} against {} estimated (ratio {:.2f})", missing.size(),
+                 duration_text(took), duration_text(estimate.seconds * rounds),
+                 took / (estimate.seconds * rounds));
     outcome_.beds_made += static_cast<int>(missing.size() - failures.size());
     for (const auto& [fingerprint, error] : failures) {
       std::vector<std::string> runs;
@@ -382,19 +411,45 @@ class Run {
   CampaignOutcome outcome_;
 };
 
-/// Particle-steps per second per thread of the mechanics on a settling bed (docs/performance.md).
-constexpr double kParticleStepsPerThreadSecond = 4e6;
-
-/// A rough cost of making the campaign's bed: the poured particle count times the steps of the
-/// fall, settling and sweep, at the measured speed of the mechanics.
-double estimate_bed_seconds(const config::Config& config, int threads) {
-  const simulation::ProcessSetup setup = simulation::process_setup(config);
-  const engine::ProcessSpec& s = setup.spec;
-  const double particles = simulation::poured_particles(s);
-  const double fall = std::sqrt(2.0 * 2.6 * s.bed.layer_thickness / s.gravity);
-  const double sweep = (s.bed.length / engine::RecoatSpec{}.blade_speed);
-  const double steps = (fall + 0.005 + sweep + 0.005) / s.mechanics_step;
-  return particles * steps / (kParticleStepsPerThreadSecond * threads);
+/// The dry run's cost: the beds from a probe of this machine now, the points from the store's
+/// earlier points when it holds some, and the total.
+void describe_cost(const config::Config& config, const Plan& plan, const RunOptions& options,
+                   std::size_t beds, std::size_t runs) {
+  // What the store holds already is not run again.
+  const BedCost bed = beds == 0 ? BedCost{}
+                                : probe_bed_cost(point_config(config, plan, 0),
+                                                 threads_each(options.threads, beds));
+  const std::size_t bed_workers = std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), beds));
+  const double beds_seconds =
+      bed.seconds * std::ceil(static_cast<double>(beds) / static_cast<double>(bed_workers));
+  const StoredPoints stored = stored_points(options.directory);
+  runs -= std::min(runs, stored.done);
+  const std::optional<double>& point = stored.median_seconds;
+  const std::size_t point_workers = std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), runs));
+  const double points_seconds =
+      point ? *point * static_cast<double>(runs) / static_cast<double>(point_workers) : 0.0;
+  std::cout << fmt::format("\nestimated cost on {} thread(s): {}{}\n", options.threads,
+                           point ? "" : "at least ", duration_text(beds_seconds + points_seconds));
+  if (beds > 0) {
+    std::cout << fmt::format(
+        "  {} bed(s), about {} each on {} thread(s): {:.3g} particles x {:.3g} steps at {:.3g} "
+        "particle-steps/s, measured now by a {:.1f} s probe of this machine\n",
+        beds, duration_text(bed.seconds), threads_each(options.threads, beds), bed.particles,
+        bed.steps, bed.particle_steps_per_second, bed.probe_seconds);
+  }
+  if (point) {
+    std::cout << fmt::format(
+        "  {} simulation(s) of the design to run, about {} each (the median of the points "
+        "already in {})\n",
+        runs, duration_text(*point), options.directory.string());
+  } else {
+    std::cout << fmt::format(
+        "  {} simulation(s) of the design to run: not measured (no point in {} yet); the progress "
+        "line's ETA gives them once the first has run\n",
+        runs, options.directory.string());
+  }
 }
 
 /// What happens after the design points: the fit, refinement, optimum and verification.
@@ -439,7 +494,9 @@ void describe_plan(const config::Config& config, const RunOptions& options) {
       config::Config point = point_config(config, plan, i);
       apply_replicate(point, replicates, r);
       const std::string fingerprint = bed_fingerprint(point);
-      beds.insert(fingerprint);
+      if (!fs::exists(bed_directory_in(options.directory, fingerprint) / kBedMarker)) {
+        beds.insert(fingerprint);  // a bed the store holds is not made again
+      }
       if (r == 1) first = fingerprint;
     }
     std::cout << fmt::format("  {:>2}", i + 1);
@@ -459,10 +516,8 @@ void describe_plan(const config::Config& config, const RunOptions& options) {
   for (const config::Diagnostic& w : design_warnings(config, plan)) {
     std::cout << '\n' << w.format("warning") << '\n';
   }
-  std::cout << fmt::format(
-      "\n{} distinct bed(s); estimated cost: about {:.0f} s per bed "
-      "(mechanics) and {:.0f} s per point on {} thread(s)\n",
-      beds.size(), estimate_bed_seconds(config, options.threads), 2.0, options.threads);
+  describe_cost(config, plan, options, beds.size(),
+                static_cast<std::size_t>(plan.values.rows() * replicates.count));
 }
 
 }  // namespace

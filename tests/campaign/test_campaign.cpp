@@ -456,8 +456,28 @@ TEST_F(Campaign, DryRunDescribesAndRunsNothing) {
   const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
   EXPECT_EQ(dry.exit_code, 0) << dry.err;
   EXPECT_NE(dry.out.find("4 points"), std::string::npos) << dry.out;
-  EXPECT_NE(dry.out.find("1 distinct bed"), std::string::npos) << dry.out;
+  // The bed's cost from a probe of this machine, the points' not measured yet, and the total.
+  EXPECT_NE(dry.out.find("estimated cost on 2 thread(s): at least "), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("1 bed(s), about "), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("particle-steps/s, measured now by a "), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("4 simulation(s) of the design to run: not measured"), std::string::npos)
+      << dry.out;
   EXPECT_FALSE(fs::exists(out()));
+}
+
+TEST_F(Campaign, ADryRunAfterARunCountsWhatIsLeftAtTheRateOfThePointsRun) {
+  ASSERT_EQ(run(write(tiny_campaign(2)).string()).exit_code, 0);
+  // Two more samples: the bed is stored, two points are done, two are left.
+  const dmls::testing::Outcome dry = run(write(tiny_campaign(4)).string() + " --dry-run");
+  EXPECT_EQ(dry.exit_code, 0) << dry.err;
+  EXPECT_EQ(dry.out.find("bed(s), about"), std::string::npos) << "the stored bed is not made again";
+  EXPECT_NE(dry.out.find("estimated cost on 2 thread(s): "), std::string::npos) << dry.out;
+  EXPECT_EQ(dry.out.find("at least"), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("2 simulation(s) of the design to run, about "), std::string::npos)
+      << dry.out;
+  EXPECT_NE(dry.out.find("(the median of the points already in "), std::string::npos) << dry.out;
+  // The run logs the estimate beside what the bed took.
+  EXPECT_NE(dmls::testing::slurp(out() / "campaign.log").find(" against "), std::string::npos);
 }
 
 }  // namespace
