@@ -46,6 +46,17 @@ std::string duration_text(double seconds) {
   return fmt::format("{:.1f} h", seconds / 3600.0);
 }
 
+/// The bed cost of a point's input, or nothing when its bed cannot be set up (a point that
+/// cannot run, recorded as failed when it would): an estimate never stops a campaign.
+std::optional<BedCost> try_probe(const config::Config& point, int threads) {
+  try {
+    return probe_bed_cost(point, threads);
+  } catch (const std::exception& e) {
+    spdlog::debug("no bed estimate: {}", e.what());
+    return std::nullopt;
+  }
+}
+
 /// The threads each of `jobs` concurrent jobs gets, as the executors share them.
 int threads_each(int threads, std::size_t jobs) {
   const int workers = std::max(1, std::min(threads, static_cast<int>(jobs)));
@@ -273,18 +284,22 @@ class Run {
     if (missing.empty()) return;
     // The estimate --dry-run gives, logged beside what the beds took, so that their ratio on
     // this machine can be checked (campaign.log).
-    const BedCost estimate = probe_bed_cost(job_config(config_, missing.front()),
-                                            threads_each(options_.threads, missing.size()));
-    spdlog::info("estimated: about {} per bed ({:.3g} particle-steps/s measured now)",
-                 duration_text(estimate.seconds), estimate.particle_steps_per_second);
+    const std::optional<BedCost> estimate = try_probe(
+        job_config(config_, missing.front()), threads_each(options_.threads, missing.size()));
+    if (estimate) {
+      spdlog::info("estimated: about {} per bed ({:.3g} particle-steps/s measured now)",
+                   duration_text(estimate->seconds), estimate->particle_steps_per_second);
+    }
     const auto start = Clock::now();
     const BedFailures failures = executor_.make_beds(store_, missing);
     const double took = seconds_since(start);
-    const double rounds = std::ceil(static_cast<double>(missing.size()) /
-                                    std::min<double>(options_.threads, missing.size()));
-    spdlog::info("{} bed(s) took {} against {} estimated (ratio {:.2f})", missing.size(),
-                 duration_text(took), duration_text(estimate.seconds * rounds),
-                 took / (estimate.seconds * rounds));
+    if (estimate) {
+      const double rounds = std::ceil(static_cast<double>(missing.size()) /
+                                      std::min<double>(options_.threads, missing.size()));
+      spdlog::info("{} bed(s) took {} against {} estimated (ratio {:.2f})", missing.size(),
+                   duration_text(took), duration_text(estimate->seconds * rounds),
+                   took / (estimate->seconds * rounds));
+    }
     outcome_.beds_made += static_cast<int>(missing.size() - failures.size());
     for (const auto& [fingerprint, error] : failures) {
       std::vector<std::string> runs;
@@ -416,9 +431,13 @@ class Run {
 void describe_cost(const config::Config& config, const Plan& plan, const RunOptions& options,
                    std::size_t beds, std::size_t runs) {
   // What the store holds already is not run again.
-  const BedCost bed = beds == 0 ? BedCost{}
-                                : probe_bed_cost(point_config(config, plan, 0),
-                                                 threads_each(options.threads, beds));
+  // The first point that can run stands for the beds (their particle counts differ little).
+  std::optional<BedCost> probed;
+  for (Eigen::Index i = 0; beds > 0 && !probed && i < plan.values.rows(); ++i) {
+    if (!check_design_point(config, plan, static_cast<int>(i + 1)).refused.empty()) continue;
+    probed = try_probe(point_config(config, plan, i), threads_each(options.threads, beds));
+  }
+  const BedCost bed = probed.value_or(BedCost{});
   const std::size_t bed_workers = std::max<std::size_t>(
       1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), beds));
   const double beds_seconds =
@@ -432,7 +451,10 @@ void describe_cost(const config::Config& config, const Plan& plan, const RunOpti
       point ? *point * static_cast<double>(runs) / static_cast<double>(point_workers) : 0.0;
   std::cout << fmt::format("\nestimated cost on {} thread(s): {}{}\n", options.threads,
                            point ? "" : "at least ", duration_text(beds_seconds + points_seconds));
-  if (beds > 0) {
+  if (beds > 0 && !probed) {
+    std::cout << fmt::format("  {} bed(s): not estimated (no design point's bed can be set up)\n",
+                             beds);
+  } else if (beds > 0) {
     std::cout << fmt::format(
         "  {} bed(s), about {} each on {} thread(s): {:.3g} particles x {:.3g} steps at {:.3g} "
         "particle-steps/s, measured now by a {:.1f} s probe of this machine\n",

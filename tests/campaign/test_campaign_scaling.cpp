@@ -249,7 +249,7 @@ TEST_F(CampaignScaling, AStopSignalToMpirunKeepsTheFinishedRecordsAndTheRunResum
   if (!kWithMpi) GTEST_SKIP() << "built without MPI";
   // Points of a second or so each (a second layer's deposit and recoat), so that the signal
   // comes while some run.
-  std::string text = tiny_campaign(6, "", "20 ms");
+  std::string text = tiny_campaign(8, "", "20 ms");
   text.insert(text.find("layer_thickness"), "layers = 2\n");
   const fs::path file = write("tiny.toml", text);
   const fs::path store = folder_ / "mpi";
@@ -280,13 +280,17 @@ TEST_F(CampaignScaling, AStopSignalToMpirunKeepsTheFinishedRecordsAndTheRunResum
             std::string::npos)
       << err;
   const int kept = records();
-  ASSERT_LT(kept, 6) << "stopped before the end";
+  ASSERT_LT(kept, 8) << "stopped before the end";
   // The same command again: the kept records are whole and reused, the rest run.
   const Outcome resumed = run_on_three_ranks(file, store);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find(", " + std::to_string(kept) + " finished before, "), std::string::npos)
-      << resumed.err;
-  expect_every_point_done(store, 6);
+  // Nothing kept is lost (a record being renamed into place as the ranks died may be kept too).
+  const std::string before = " finished before, ";
+  const std::size_t at = resumed.err.find(before);
+  ASSERT_NE(at, std::string::npos) << resumed.err;
+  const std::size_t number = resumed.err.rfind(", ", at) + 2;
+  EXPECT_GE(std::stoi(resumed.err.substr(number, at - number)), kept) << resumed.err;
+  expect_every_point_done(store, 8);
 }
 
 TEST_F(CampaignScaling, AKilledJobProcessIsRunAgainAndTheCampaignFinishes) {
