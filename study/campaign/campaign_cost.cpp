@@ -64,11 +64,6 @@ engine::Particles touching_lattice(const engine::ProcessSpec& s, double count) {
   return particles;
 }
 
-/// A real bed's particle-steps per second over the probe's, measured on the same machine at the
-/// same load (docs/performance.md, "What a bed costs"): the pour's neighbour lists are rebuilt as
-/// the powder falls and piles, the lattice's hardly ever, and the bed has its walls.
-constexpr double kBedOverProbeRate = 0.38;
-
 }  // namespace
 
 BedCost probe_bed_cost(const config::Config& config, int threads) {
@@ -88,9 +83,9 @@ BedCost probe_bed_cost(const config::Config& config, int threads) {
   system.run(kProbeSteps);
   cost.probe_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  cost.particle_steps_per_second =
-      kBedOverProbeRate * static_cast<double>(system.particles().size()) *
-      static_cast<double>(kProbeSteps) / std::max(cost.probe_seconds, 1e-9);
+  cost.particle_steps_per_second = static_cast<double>(system.particles().size()) *
+                                   static_cast<double>(kProbeSteps) /
+                                   std::max(cost.probe_seconds, 1e-9);
   cost.steps = mechanics_steps(s);
   cost.seconds = cost.particles * cost.steps / cost.particle_steps_per_second;
   return cost;

@@ -5,8 +5,8 @@
 // machine and on what else it runs (a busy workstation made a 5 s bed take 3 minutes). A fixed
 // rate cannot know that, so the estimate comes from a probe: the bed's poured particles on a
 // touching lattice, run for a few hundred steps now on the threads the bed will get, give this
-// machine's particle-steps per second (scaled by the measured ratio of a real pour's rate to the
-// lattice's); the bed's steps (the fall, the settling, the blade's sweep) at that rate are the
+// machine's particle-steps per second (a real pour's, within the spread docs/performance.md
+// records); the bed's steps (the fall, the settling, the blade's sweep) at that rate are the
 // estimate. `--dry-run` prints it, and a run logs it beside the time each bed took.
 // A point (thermal stages on a copy of its bed, seconds) is estimated from the points the store
 // already holds, when it holds any.
@@ -20,7 +20,7 @@ namespace dmls::campaign {
 
 struct BedCost {
   double seconds = 0.0;                    ///< the estimated wall time of one bed
-  double particle_steps_per_second = 0.0;  ///< of the bed, from the probe's
+  double particle_steps_per_second = 0.0;  ///< measured by the probe
   double probe_seconds = 0.0;              ///< what the probe took
   double particles = 0.0;                  ///< poured
   double steps = 0.0;                      ///< of the bed's mechanics, estimated

@@ -449,8 +449,10 @@ void describe_cost(const config::Config& config, const Plan& plan, const RunOpti
       1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), runs));
   const double points_seconds =
       point ? *point * static_cast<double>(runs) / static_cast<double>(point_workers) : 0.0;
-  std::cout << fmt::format("\nestimated cost on {} thread(s): {}{}\n", options.threads,
-                           point ? "" : "at least ", duration_text(beds_seconds + points_seconds));
+  std::cout << fmt::format(
+      "\nestimated cost on {} thread(s): {}{} for the beds and simulations (the analysis and the "
+      "report come on top)\n",
+      options.threads, point ? "" : "at least ", duration_text(beds_seconds + points_seconds));
   if (beds > 0 && !probed) {
     std::cout << fmt::format("  {} bed(s): not estimated (no design point's bed can be set up)\n",
                              beds);
