@@ -57,6 +57,10 @@ FittedResponse fitted_response(const json& entry) {
   for (const json& c : entry.at("selection")) {
     r.candidates.push_back({c.at("model"), number_or_null(c.at("loo_rmse")), c.at("failure")});
   }
+  if (entry.contains("range")) {
+    r.minimum = number_or_null(entry.at("range").at(0));
+    r.maximum = number_or_null(entry.at("range").at(1));
+  }
   if (entry.contains("noise")) {
     const json& noise = entry.at("noise");
     r.noise_sd = number_or_null(noise.at("noise_sd"));

@@ -38,6 +38,9 @@ struct FittedResponse {
   std::optional<double> signal_sd{};
   std::optional<double> anova_p{};
   std::optional<bool> distinguishable{};
+  /// The values the response can take (a fraction: [0, 1]); absent in stores written before it.
+  std::optional<double> minimum{};
+  std::optional<double> maximum{};
 };
 
 struct SkippedResponse {

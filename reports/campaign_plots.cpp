@@ -377,8 +377,44 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
   return plot;
 }
 
+/// Holds predictions inside a response's range and counts those it moved.
+class RangeClip {
+ public:
+  explicit RangeClip(const ResponseRange& range) : range_(range) {}
+  /// `value` (SI) inside the range; `counted` values that left it are counted.
+  double operator()(double value, bool counted = true) {
+    double held = value;
+    if (range_.minimum && held < *range_.minimum) held = *range_.minimum;
+    if (range_.maximum && held > *range_.maximum) held = *range_.maximum;
+    if (counted && held != value) ++clipped_;
+    if (counted) ++seen_;
+    return held;
+  }
+  /// The caption's sentence on what was clipped, empty when nothing was.
+  std::string note(const std::string& name, const std::string& where,
+                   const DisplayUnit& unit) const {
+    if (clipped_ == 0) return "";
+    const auto bound = [&](const std::optional<double>& b) {
+      return b ? fmt::format("{:g}", *b * unit.scale) : std::string("none");
+    };
+    return fmt::format(
+        " The surrogate's mean leaves the range {} can take, [{}, {}]{}, over {:.0f} % of {}: it "
+        "is drawn at the bound there.",
+        name, bound(range_.minimum), bound(range_.maximum),
+        unit.unit.empty() || unit.unit == "1" ? "" : " " + unit.unit,
+        100.0 * static_cast<double>(clipped_) /
+            static_cast<double>(std::max<std::size_t>(seen_, 1)),
+        where);
+  }
+
+ private:
+  ResponseRange range_;
+  std::size_t clipped_ = 0, seen_ = 0;
+};
+
 std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t response,
-                                       const std::vector<std::pair<std::string, double>>& optimum) {
+                                       const std::vector<std::pair<std::string, double>>& optimum,
+                                       const ResponseRange& range) {
   const std::string& name = files.responses[response];
   const fs::path grid_file = files.directory / fmt::format("surrogate_grid_{}.csv", name);
   if (!fs::exists(grid_file)) return std::nullopt;
@@ -399,10 +435,12 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
   while (scan < grid.rows() && grid.number(scan, a) == grid.number(0, a)) ++scan;
   CsvTable table({a, b, "mean", "sd"});
   double lowest = std::numeric_limits<double>::infinity();
+  RangeClip clip(range);
   for (std::size_t r = 0; r < grid.rows(); ++r) {
-    lowest = std::min(lowest, grid.number(r, "mean") * sr);
-    table.add_row({grid.number(r, a) * sa, grid.number(r, b) * sb, grid.number(r, "mean") * sr,
-                   grid.number(r, "sd") * sr});
+    const double mean = clip(grid.number(r, "mean")) * sr;
+    lowest = std::min(lowest, mean);
+    table.add_row(
+        {grid.number(r, a) * sa, grid.number(r, b) * sb, mean, grid.number(r, "sd") * sr});
   }
   Plot plot;
   plot.name = "surrogate_map_" + name;
@@ -414,6 +452,7 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
       response_label(files, response), a, b,
       optimum.empty() ? "the centre of the design space" : "the optimum",
       optimum.empty() ? "" : " and the optimum (cyan cross)");
+  plot.caption += clip.note(name, "the map", files.response_unit(response));
   plot.width = 900;
   plot.height = 700;
   const std::string data = "surrogate_map_" + name + ".csv";
@@ -462,7 +501,7 @@ static void lay_out_factor_panels(Plot& plot, const std::string& panels, std::si
 }
 
 std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_t response,
-                                          bool through_optimum) {
+                                          bool through_optimum, const ResponseRange& range) {
   const std::string& name = files.responses[response];
   Plot plot;
   plot.name = "surrogate_slices_" + name;
@@ -476,6 +515,7 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
   std::string panels;
   std::size_t count = 0;
   const double sr = files.response_unit(response).scale;
+  RangeClip clip(range);
   for (std::size_t j = 0; j < files.factors.size(); ++j) {
     const std::string& key = files.factors[j].key;
     const fs::path file = files.directory / fmt::format("slice_{}_{}.csv", name, key);
@@ -483,9 +523,9 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
     const CsvFile slice = CsvFile::read(file);
     CsvTable table({key, "mean", "low", "high"});
     for (std::size_t r = 0; r < slice.rows(); ++r) {
-      const double mean = slice.number(r, "mean") * sr, sd = slice.number(r, "sd") * sr;
-      table.add_row(
-          {slice.number(r, key) * files.factor_unit(j).scale, mean, mean - 2 * sd, mean + 2 * sd});
+      const double mean = slice.number(r, "mean"), sd = slice.number(r, "sd");
+      table.add_row({slice.number(r, key) * files.factor_unit(j).scale, clip(mean) * sr,
+                     clip(mean - 2 * sd, false) * sr, clip(mean + 2 * sd, false) * sr});
     }
     const std::string data = fmt::format("slice_{}_{}.csv", name, key);
     plot.data.push_back(plot_data(data, table));
@@ -500,6 +540,7 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
     ++count;
   }
   if (count == 0) return std::nullopt;
+  plot.caption += clip.note(name, "the slices", files.response_unit(response));
   lay_out_factor_panels(plot, panels, count);
   return plot;
 }

@@ -29,14 +29,22 @@ Plot point_temperatures_plot(const CampaignFiles& files, const std::vector<Chose
 Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, bool maximize,
                             const std::vector<OptimumConstraint>& constraints);
 
+/// The values a response can take (surrogate.json's range, SI): a surrogate's prediction
+/// outside it is drawn at the bound, and the caption says over how much of the plot.
+struct ResponseRange {
+  std::optional<double> minimum{};
+  std::optional<double> maximum{};
+};
+
 /// The surrogate's mean (colour, contours) and the design points over two factors, from
 /// surrogate_grid_<response>.csv; the optimum marked when given (factor key -> SI value).
 std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t response,
-                                       const std::vector<std::pair<std::string, double>>& optimum);
+                                       const std::vector<std::pair<std::string, double>>& optimum,
+                                       const ResponseRange& range = {});
 /// The surrogate's mean and ±2σ band along each factor through the optimum (else the design
 /// centre, as the campaign chose when it wrote them), from slice_<response>_<factor key>.csv.
 std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_t response,
-                                          bool through_optimum);
+                                          bool through_optimum, const ResponseRange& range = {});
 /// Leave-one-out predictions (±2σ) against the observed values, from loo_<response>.csv.
 std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t response);
 /// Main-effect curves of one response (main_effects.csv), one panel per factor.

@@ -402,12 +402,13 @@ void draw_surrogate_plots(const CampaignFiles& files, const PlotFolder& folder,
     } else {
       missing(fmt::format("loo_{}.csv", fitted.name));
     }
-    if (auto p = surrogate_map_plot(files, *k, optimum_point)) {
+    const ResponseRange range{fitted.minimum, fitted.maximum};
+    if (auto p = surrogate_map_plot(files, *k, optimum_point, range)) {
       plots.surfaces.push_back(folder.draw(*p));
     } else if (files.factors.size() >= 2) {
       missing(fmt::format("surrogate_grid_{}.csv", fitted.name));
     }
-    if (auto p = surrogate_slices_plot(files, *k, optimum.has_value())) {
+    if (auto p = surrogate_slices_plot(files, *k, optimum.has_value(), range)) {
       plots.surfaces.push_back(folder.draw(*p));
     } else {
       missing(fmt::format("slice_{}_<factor>.csv", fitted.name));

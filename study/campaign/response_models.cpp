@@ -266,8 +266,10 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
                         {"within_dof", m.noise.anova->within_dof},
                         {"p_value", m.noise.anova->p_value}};
     }
+    const ResponseSpec& spec = response_specs()[response_index(m.response)];
     responses.push_back({{"name", m.response},
                          {"unit", m.unit},
+                         {"range", {spec.minimum, finite(spec.maximum)}},
                          {"selection", candidates},
                          {"noise", noise},
                          {"surrogate", m.model->to_json()}});

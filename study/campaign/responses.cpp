@@ -66,9 +66,10 @@ const std::vector<ResponseSpec>& response_specs() {
       {"hatch_nonuniformity", "K",
        "half the range of the scanned surface's temperature binned by phase across the hatch"},
       {"sintered_fraction", "1",
-       "fraction of the scanned region's particles that reached the sintering temperature"},
+       "fraction of the scanned region's particles that reached the sintering temperature", 0.0,
+       1.0},
       {"molten_fraction", "1",
-       "fraction of the scanned region's particles that reached the liquidus"},
+       "fraction of the scanned region's particles that reached the liquidus", 0.0, 1.0},
       {"time_above_sintering", "s",
        "mean time the scanned region's particles spent at or above the sintering temperature"},
       {"absorbed_energy", "J", "energy put into the bed by the laser (absorbed or imposed)"},
@@ -78,7 +79,8 @@ const std::vector<ResponseSpec>& response_specs() {
       // Last, so that the records of stores written before it keep their positions.
       {"sintering_window_fraction", "1",
        "fraction of the hatched surface's particles whose peak temperature lies in the sintering "
-       "window [sintering temperature, liquidus)"},
+       "window [sintering temperature, liquidus)",
+       0.0, 1.0},
   };
   return specs;
 }

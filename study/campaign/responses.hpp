@@ -6,6 +6,7 @@
 // the scan rectangle; uniformity is measured on its surface at the end of the laser stage (the
 // surface the beam sees and the next layer is built on).
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,11 @@ struct ResponseSpec {
   std::string name;
   std::string unit;
   std::string definition;
+  /// The values the response can take: every response is at least 0 (a temperature in kelvin,
+  /// a spread, a time, an energy), a fraction at most 1. A surrogate's prediction may leave the
+  /// range; the report draws it at the bound and says where (reports/campaign_plots.cpp).
+  double minimum = 0.0;
+  double maximum = std::numeric_limits<double>::infinity();
 };
 
 /// Every response, in the order of the results table.

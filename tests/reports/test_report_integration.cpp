@@ -7,6 +7,7 @@
 // the tables and says which plots were skipped; and a directory that is not an output directory
 // is refused.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "campaign/tiny_campaign.hpp"
 #include "reports/csv_reader.hpp"
@@ -340,6 +342,52 @@ TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOpti
     const double at = optimum.at("point").at(key);
     EXPECT_NEAR(interpolated(slice, key, "mean", at), predicted, 1e-6 * range) << key;
   }
+}
+
+TEST_F(ReportOfACampaign, APredictionOutsideTheResponsesRangeIsDrawnAtTheBoundAndSaidSo) {
+  // temperature_cv is at least 0 (surrogate.json's range); a grid whose mean dips below 0 over
+  // a quarter of the map is drawn at 0 there, and the caption says so.
+  using dmls::reports::CsvFile;
+  const fs::path dir = copy_of_store("below_the_range");
+  const auto surrogates = nlohmann::json::parse(slurp(dir / "surrogate.json"));
+  bool found = false;
+  for (const auto& r : surrogates.at("responses")) {
+    if (r.at("name") != "temperature_cv") continue;
+    found = true;
+    EXPECT_EQ(r.at("range").at(0).get<double>(), 0.0);
+    EXPECT_TRUE(r.at("range").at(1).is_null()) << "no upper bound";
+  }
+  ASSERT_TRUE(found);
+  const fs::path grid_file = dir / "surrogate_grid_temperature_cv.csv";
+  const CsvFile grid = CsvFile::read(grid_file);
+  std::ofstream out(grid_file);
+  out << "laser.power,laser.speed,mean,sd\n";
+  for (std::size_t r = 0; r < grid.rows(); ++r) {
+    out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", grid.number(r, "laser.power"),
+                       grid.number(r, "laser.speed"), r < grid.rows() / 4 ? -0.5 : 0.3,
+                       grid.number(r, "sd"));
+  }
+  out.close();
+  fs::remove_all(dir / "plots");
+  const auto run = run_dmls("report " + dir.string(), root_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The drawn table is in gnuplot's grid form (a blank line after each scan): its third column.
+  std::ifstream drawn_file(dir / "plots" / "surrogate_map_temperature_cv.csv");
+  std::string line;
+  std::getline(drawn_file, line);  // the header
+  double lowest = INFINITY;
+  while (std::getline(drawn_file, line)) {
+    if (line.empty()) continue;
+    std::stringstream cells(line);
+    std::string cell;
+    for (int column = 0; column < 3; ++column) std::getline(cells, cell, ',');
+    lowest = std::min(lowest, std::stod(cell));
+  }
+  EXPECT_EQ(lowest, 0.0);
+  const std::string html = slurp(dir / "report.html");
+  EXPECT_NE(html.find("The surrogate's mean leaves the range temperature_cv can take, [0, "
+                      "none], over 25 % of the map: it is drawn at the bound there."),
+            std::string::npos);
 }
 
 TEST_F(ReportOfACampaign, AStoreWithoutTheAnalysisSaysSo) {
