@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "campaign/point_means.hpp"
@@ -14,6 +15,26 @@
 namespace dmls::campaign {
 
 namespace {
+
+/// Why `points` of response `index` are no surface to fit, when they hold one value to a
+/// part in 1e9 (a response the source clamps: the Rosenthal field's peak particle temperature
+/// is its cap at every point), or nothing.
+std::optional<std::string> constant_response(const std::vector<PointSpread>& points,
+                                             std::size_t index) {
+  if (points.empty()) return std::nullopt;
+  double low = INFINITY, high = -INFINITY;
+  for (const PointSpread& p : points) {
+    low = std::min(low, p.spread.mean);
+    high = std::max(high, p.spread.mean);
+  }
+  constexpr double kConstant = 1e-9;
+  if (high - low > kConstant * std::max(std::abs(low), std::abs(high))) return std::nullopt;
+  const ResponseSpec& spec = response_specs()[index];
+  return fmt::format(
+      "constant: every point gives {:.6g}{} (within a part in 1e9), so there is "
+      "no surface to fit",
+      low, spec.unit == "1" ? "" : " " + spec.unit);
+}
 
 std::size_t response_index(const std::string& name) {
   const auto& specs = response_specs();
@@ -206,6 +227,11 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
     const std::size_t index = response_index(name);
     try {
       const std::vector<PointSpread> points = point_spreads(plan, records, index);
+      if (const std::optional<std::string> constant = constant_response(points, index);
+          constant && !contains(required, name)) {
+        fits.skipped.emplace_back(name, *constant);  // listed, not drawn as a surface
+        continue;
+      }
       const optimizer::TrainingData data = training_data(plan, points);
       optimizer::Selection selection =
           optimizer::fit_by_name(data, settings.model, settings.kriging);

@@ -566,6 +566,18 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   EXPECT_EQ(results[7][column(header, "kind")], "verification");
   EXPECT_EQ(results[7][column(header, "status")], "done");
 
+  // The Rosenthal field's cap is every point's peak particle temperature: listed as constant,
+  // not fitted and drawn as a surface.
+  bool listed = false;
+  const nlohmann::json surrogates = read_json(out() / "surrogate.json");
+  for (const auto& skipped : surrogates["skipped"]) {
+    if (skipped["name"] != "peak_particle_temperature") continue;
+    listed =
+        skipped["reason"].get<std::string>().rfind("constant: every point gives 1713.15 K", 0) == 0;
+  }
+  EXPECT_TRUE(listed) << surrogates["skipped"].dump();
+  EXPECT_FALSE(fs::exists(out() / "plots" / "surrogate_map_peak_particle_temperature.png"));
+
   const nlohmann::json optimum = read_json(out() / "optimum.json");
   const double power = optimum["point"]["laser.power"];
   const double speed = optimum["point"]["laser.speed"];
@@ -610,7 +622,6 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
               1e-5 * std::abs(objective));
 
   // One sensitivity row per fitted response and factor.
-  const nlohmann::json surrogates = read_json(out() / "surrogate.json");
   const auto sensitivity = csv(out() / "sensitivity.csv");
   EXPECT_EQ(sensitivity.size(), 1 + 2 * surrogates["responses"].size());
   EXPECT_TRUE(fs::exists(out() / "main_effects.csv"));
