@@ -21,6 +21,10 @@ SimulationSummary read_summary(const fs::path& directory) {
       summary.bed = BedGeometry{bed->at("length"), bed->at("width"), bed->at("wall_height"),
                                 bed->at("layer_thickness")};
     }
+    if (const auto area = summary.json.find("scan_area"); area != summary.json.end()) {
+      summary.scan_area =
+          ScanArea{area->at("x_min"), area->at("x_max"), area->at("y_min"), area->at("y_max")};
+    }
     for (const auto& s : summary.json.at("stages")) {
       summary.stages.push_back({s.at("type"), s.at("layer"), s.at("start_time"), s.at("end_time")});
     }

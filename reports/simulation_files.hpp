@@ -28,9 +28,16 @@ struct StageSpan {
   double end_time = 0.0;    ///< s
 };
 
+/// The laser's scan rectangle, m (summary.json "scan_area"; absent without a laser stage and in
+/// summaries written before it).
+struct ScanArea {
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+};
+
 struct SimulationSummary {
   nlohmann::json json;  ///< the whole file
   std::optional<BedGeometry> bed;
+  std::optional<ScanArea> scan_area;
   std::vector<StageSpan> stages;
   std::vector<std::string> warnings;
 };

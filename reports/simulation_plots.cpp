@@ -153,7 +153,8 @@ Plot temperature_history_plot(const CsvFile& timeseries, const std::vector<Stage
 }
 
 Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
-                       const std::optional<CsvFile>& scan_path) {
+                       const std::optional<CsvFile>& scan_path,
+                       const std::optional<ScanArea>& scan_area) {
   const bool temperature = field == BedField::temperature;
   const std::string name = temperature ? "bed_top_temperature" : "bed_top_heat_flow";
   const std::string value_column = temperature ? "temperature_K" : "heat_flow_W";
@@ -203,7 +204,21 @@ Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
         "vectors nohead lw 1.5 lc rgb \"{}\" title \"scan path (beam on)\"",
         path_colour);
   }
-  plot.commands = range + window +
+  std::string area;
+  if (scan_area) {
+    // The rectangle the scan covers and the scanned-region statistics average over.
+    area = fmt::format(
+        "  set object 1 rect from {:.9g},{:.9g} to {:.9g},{:.9g} front fillstyle empty border lc "
+        "rgb \"{}\" lw 2 dashtype 2\n",
+        scan_area->x_min * kMillimetre, scan_area->y_min * kMillimetre,
+        scan_area->x_max * kMillimetre, scan_area->y_max * kMillimetre, path_colour);
+    plot.caption += fmt::format(
+        " The dashed rectangle is the scan area ({:.3g} x {:.3g} mm), over which the scanned "
+        "region's statistics are taken.",
+        (scan_area->x_max - scan_area->x_min) * kMillimetre,
+        (scan_area->y_max - scan_area->y_min) * kMillimetre);
+  }
+  plot.commands = range + window + area +
                   "  set size ratio -1\n"
                   "  set xlabel \"x (mm)\"\n"
                   "  set ylabel \"y (mm)\"\n"

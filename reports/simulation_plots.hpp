@@ -21,9 +21,11 @@ Plot temperature_history_plot(const CsvFile& timeseries, const std::vector<Stage
 enum class BedField { temperature, heat_flow };
 
 /// The particles from above, at their size, the highest drawn last, coloured by `field`; the
-/// laser's path (beam on) drawn over them when `scan_path` is given.
+/// laser's path (beam on) drawn over them when `scan_path` is given, and the scan area as a
+/// dashed rectangle when `scan_area` is.
 Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
-                       const std::optional<CsvFile>& scan_path);
+                       const std::optional<CsvFile>& scan_path,
+                       const std::optional<ScanArea>& scan_area = std::nullopt);
 
 /// The particles within a slab through the hottest particle (normal to y, a largest particle
 /// diameter thick), seen from the side, coloured by temperature: how deep the heat went.

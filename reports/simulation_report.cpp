@@ -121,8 +121,10 @@ std::vector<PlotOutcome> draw_simulation_plots(const fs::path& simulation, const
   const std::vector<ScanPathFile> paths = scan_path_files(simulation);
   std::optional<CsvFile> path;
   if (!paths.empty()) path = CsvFile::read(paths.back().file);
-  plots.push_back(folder.draw(bed_top_view_plot(frame, BedField::temperature, path)));
-  plots.push_back(folder.draw(bed_top_view_plot(frame, BedField::heat_flow, path)));
+  plots.push_back(
+      folder.draw(bed_top_view_plot(frame, BedField::temperature, path, summary.scan_area)));
+  plots.push_back(
+      folder.draw(bed_top_view_plot(frame, BedField::heat_flow, path, summary.scan_area)));
   plots.push_back(folder.draw(bed_section_plot(frame)));
   return plots;
 }

@@ -228,6 +228,14 @@ void write_summary(const std::filesystem::path& file, const SimulationResult& r,
                         {"scanned_surface", statistics_json(r.after_laser->surface)},
                         {"hatch_modulation", r.after_laser->hatch_modulation}};
   }
+  for (const engine::StageSpec& stage : r.spec.stages) {
+    if (const auto* laser = std::get_if<engine::LaserSpec>(&stage)) {
+      const engine::ScanRectangle& a = laser->scan.area;  // what the reports draw and average
+      j["scan_area"] = {
+          {"x_min", a.x_min}, {"x_max", a.x_max}, {"y_min", a.y_min}, {"y_max", a.y_max}};
+      break;
+    }
+  }
   for (const engine::StageReport& s : r.stages) j["stages"].push_back(stage_json(s));
   std::ofstream out(file);
   out << j.dump(2) << '\n';

@@ -449,6 +449,16 @@ TEST_F(ReportOfACampaign, APointsDirectoryGetsASimulationReport) {
     EXPECT_GT(fs::file_size(point / "plots" / (std::string(name) + ".png")), 0u) << name;
   }
   EXPECT_TRUE(fs::exists(point / "paraview" / "particles.pvd"));
+  // The top view draws the scan area the tiny campaign sets: a 0.06 mm margin on its
+  // 0.36 x 0.3 mm bed.
+  const auto summary = nlohmann::json::parse(slurp(point / "summary.json"));
+  EXPECT_NEAR(summary.at("scan_area").at("x_min").get<double>(), 0.06e-3, 1e-12);
+  EXPECT_NEAR(summary.at("scan_area").at("y_max").get<double>(), 0.24e-3, 1e-12);
+  const std::string script = slurp(point / "plots" / "bed_top_temperature.gp");
+  EXPECT_NE(script.find("set object 1 rect from 0.06,0.06 to 0.3,0.24"), std::string::npos)
+      << script;
+  EXPECT_NE(html.find("The dashed rectangle is the scan area (0.24 x 0.18 mm)"),
+            std::string::npos);
 }
 
 TEST(ReportCommand, RefusesADirectoryThatIsNoOutput) {
