@@ -198,10 +198,12 @@ std::vector<KeySpec> powder_keys() {
           .doc("largest diameter drawn (truncation); unset: no upper truncation"),
       key("powder.table_diameters")
           .quantity_list("m")
+          .positive()
           .optional()
           .doc("diameters of the discrete size classes; required by `table`"),
       key("powder.table_mass_fractions")
           .quantity_list("1")
+          .fraction()
           .optional()
           .doc("mass fraction of each size class (sums to 1); required by `table`"),
       key("powder.file")

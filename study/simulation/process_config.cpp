@@ -58,7 +58,7 @@ engine::Truncation truncation(const Config& c) {
   return t;
 }
 
-engine::SizeDistribution sizes(const Config& c) {
+engine::SizeDistribution distribution_of(const Config& c) {
   const std::string& kind = c.text("powder.distribution");
   const double d = c.real("powder.diameter");
   if (kind == "normal")
@@ -71,6 +71,16 @@ engine::SizeDistribution sizes(const Config& c) {
                                            c.real_list("powder.table_mass_fractions"));
   }
   return engine::SizeDistribution::mono(d);
+}
+
+engine::SizeDistribution sizes(const Config& c) {
+  try {
+    return distribution_of(c);
+  } catch (const std::invalid_argument& refused) {
+    // The engine's own check of the distribution, for what the schema and the consistency
+    // rules cannot see: a located refusal, never an escaped exception.
+    config::reject_at(c, "powder.distribution", refused.what());
+  }
 }
 
 /// The smallest diameter the powder holds in practice: the time step must resolve it.

@@ -335,6 +335,23 @@ layer_thickness = "30 um"
             "[bed]\nlayer_thickness = \"25 um\"\n"));
 }
 
+TEST(Loader, ATableOfSizesIsRangeCheckedElementByElement) {
+  // Found by the fuzzer (2026-12-23): a diameter of "00 um" passed the loader and reached the
+  // engine's own check, whose std::invalid_argument left `check` with "critical:" and exit 1.
+  const auto zero = problems_of(
+      "[powder]\ndistribution = \"table\"\ntable_diameters = [\"00 um\", \"60 um\"]\n"
+      "table_mass_fractions = [0.5, 0.5]\n");
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_EQ(zero[0].format(),
+            "case.toml:3:19: error: powder.table_diameters: 0 m is outside the "
+            "allowed range (0, inf)");
+  const auto negative = problems_of(
+      "[powder]\ndistribution = \"table\"\ntable_diameters = [\"30 um\", \"60 um\"]\n"
+      "table_mass_fractions = [1.5, -0.5]\n");
+  ASSERT_FALSE(negative.empty());
+  EXPECT_EQ(negative[0].key, "powder.table_mass_fractions");
+}
+
 TEST(Loader, PathsAreRelativeToTheInputFile) {
   const Config config = parse_input("[powder]\nfile = \"beds/bed.csv\"\n", "cases/a/case.toml");
   EXPECT_EQ(config.text("powder.file"), "cases/a/beds/bed.csv");

@@ -85,5 +85,23 @@ TEST(Plausibility, SnapshotVolumeIsWarnedAboutAndRefusedAboveItsLimit) {
   }
 }
 
+TEST(ProcessSetup, ADistributionTheEngineRefusesIsALocatedRefusal) {
+  // A lognormal powder truncated to a window it almost never draws from: the loader's ranges
+  // and the consistency rules pass it, the engine's own check of the distribution refuses it;
+  // that refusal is an InputError at the distribution's line, not an escaped exception.
+  const config::Config c = parse(
+      "[powder]\ndistribution = \"lognormal\"\ndiameter = \"30 um\"\nlog_sd = 0.05\n"
+      "diameter_min = \"100 um\"\ndiameter_max = \"101 um\"\n");
+  try {
+    process_setup(c);
+    ADD_FAILURE() << "accepted";
+  } catch (const config::InputError& refused) {
+    ASSERT_FALSE(refused.diagnostics().empty());
+    EXPECT_EQ(refused.diagnostics()[0].key, "powder.distribution");
+    EXPECT_NE(refused.diagnostics()[0].format().find("case.toml:2:"), std::string::npos)
+        << refused.diagnostics()[0].format();
+  }
+}
+
 }  // namespace
 }  // namespace dmls::simulation
