@@ -1,5 +1,6 @@
 #include "campaign/interruption.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,18 +29,25 @@ extern "C" void on_stop_signal(int signal) {
 /// allocate.
 char end_message[1024];
 std::size_t end_message_size = 0;
+/// The log the message goes to as well, opened before the handler is installed, or -1.
+int end_log = -1;
 
 extern "C" void on_end_signal(int signal) {
-  [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, end_message, end_message_size);
+  // The log first: under mpirun the rank may be killed while its standard error, a pipe to
+  // mpirun, is written.
+  [[maybe_unused]] ssize_t written = 0;
+  if (end_log >= 0) written = write(end_log, end_message, end_message_size);
+  written = write(STDERR_FILENO, end_message, end_message_size);
   _exit(128 + signal);
 }
 
 }  // namespace
 
-void end_at_stop_signals(const std::string& message) {
+void end_at_stop_signals(const std::string& message, const std::filesystem::path& log) {
   const std::string line = "\n" + message + "\n";
   end_message_size = std::min(line.size(), sizeof end_message);
   std::memcpy(end_message, line.data(), end_message_size);
+  if (!log.empty()) end_log = open(log.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   std::signal(SIGINT, on_end_signal);
   std::signal(SIGTERM, on_end_signal);
 }
@@ -47,6 +55,11 @@ void end_at_stop_signals(const std::string& message) {
 void catch_stop_signals() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
+}
+
+void leave_stop_signals_to_rank_zero() {
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
 }
 
 int stop_signal() {

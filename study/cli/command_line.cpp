@@ -221,10 +221,11 @@ int run_and_report(const config::Config& config, campaign::RunOptions options,
       } else {
         // mpirun forwards the signal to every rank and kills those still running a second
         // later: no simulation can finish, but every record written is whole.
-        campaign::end_at_stop_signals(fmt::format(
-            "interrupted: the MPI job ends; the finished simulations are kept in {}; run the "
-            "same command to resume",
-            directory.string()));
+        campaign::end_at_stop_signals(
+            fmt::format("interrupted: the MPI job ends; the finished simulations are kept in {}; "
+                        "run the same command to resume",
+                        directory.string()),
+            directory / "campaign.log");
       }
     };
     const campaign::CampaignOutcome outcome = campaign::run_campaign(config, options, executor);
@@ -264,6 +265,7 @@ int campaign_over_mpi(const config::Config& config, const campaign::RunOptions& 
 #if DMLS_WITH_MPI
   const campaign::MpiSession session;
   if (session.rank() > 0) {
+    campaign::leave_stop_signals_to_rank_zero();
     campaign::serve_campaign_jobs(config, options.directory, options.threads);
     return kSuccess;
   }

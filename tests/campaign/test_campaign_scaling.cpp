@@ -275,10 +275,11 @@ TEST_F(CampaignScaling, AStopSignalToMpirunKeepsTheFinishedRecordsAndTheRunResum
   waitpid(launcher, &status, 0);
   const std::string err = dmls::testing::slurp(folder_ / "err.txt");
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err;
-  EXPECT_NE(err.find("interrupted: the MPI job ends; the finished simulations are kept in " +
-                     store.string() + "; run the same command to resume"),
-            std::string::npos)
-      << err;
+  // Said on the terminal when mpirun still forwards the dying rank's output, and always in the
+  // store's log.
+  const std::string said = "interrupted: the MPI job ends; the finished simulations are kept in " +
+                           store.string() + "; run the same command to resume";
+  EXPECT_NE(dmls::testing::slurp(store / "campaign.log").find(said), std::string::npos) << err;
   const int kept = records();
   ASSERT_LT(kept, 8) << "stopped before the end";
   // The same command again: the kept records are whole and reused, the rest run.
