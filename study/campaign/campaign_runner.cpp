@@ -20,6 +20,7 @@
 #include "campaign/interruption.hpp"
 #include "campaign/replicates.hpp"
 #include "campaign/response_models.hpp"
+#include "campaign/thread_sharing.hpp"
 #include "design/latin_hypercube.hpp"
 #include "design/maximin_latin_hypercube.hpp"
 #include "engine/dem_system.hpp"
@@ -55,12 +56,6 @@ std::optional<BedCost> try_probe(const config::Config& point, int threads) {
     spdlog::debug("no bed estimate: {}", e.what());
     return std::nullopt;
   }
-}
-
-/// The threads each of `jobs` concurrent jobs gets, as the executors share them.
-int threads_each(int threads, std::size_t jobs) {
-  const int workers = std::max(1, std::min(threads, static_cast<int>(jobs)));
-  return std::max(1, threads / workers);
 }
 
 /// Extra points for a Latin-hypercube campaign asked for more samples than it ran: a maximin
@@ -284,8 +279,9 @@ class Run {
     if (missing.empty()) return;
     // The estimate --dry-run gives, logged beside what the beds took, so that their ratio on
     // this machine can be checked (campaign.log).
-    const std::optional<BedCost> estimate = try_probe(
-        job_config(config_, missing.front()), threads_each(options_.threads, missing.size()));
+    const Sharing sharing = share(options_.threads, missing.size());
+    const std::optional<BedCost> estimate =
+        try_probe(job_config(config_, missing.front()), sharing.threads_each);
     if (estimate) {
       spdlog::info("estimated: about {} per bed ({:.3g} particle-steps/s measured now)",
                    duration_text(estimate->seconds), estimate->particle_steps_per_second);
@@ -294,8 +290,8 @@ class Run {
     const BedFailures failures = executor_.make_beds(store_, missing);
     const double took = seconds_since(start);
     if (estimate) {
-      const double rounds = std::ceil(static_cast<double>(missing.size()) /
-                                      std::min<double>(options_.threads, missing.size()));
+      const double rounds =
+          std::ceil(static_cast<double>(missing.size()) / static_cast<double>(sharing.workers));
       spdlog::info("{} bed(s) took {} against {} estimated (ratio {:.2f})", missing.size(),
                    duration_text(took), duration_text(estimate->seconds * rounds),
                    took / (estimate->seconds * rounds));
@@ -430,25 +426,24 @@ class Run {
 /// earlier points when it holds some, and the total.
 void describe_cost(const config::Config& config, const Plan& plan, const RunOptions& options,
                    std::size_t beds, std::size_t runs) {
-  // What the store holds already is not run again.
   // The first point that can run stands for the beds (their particle counts differ little).
+  const Sharing bed_sharing = share(options.threads, beds);
   std::optional<BedCost> probed;
   for (Eigen::Index i = 0; beds > 0 && !probed && i < plan.values.rows(); ++i) {
     if (!check_design_point(config, plan, static_cast<int>(i + 1)).refused.empty()) continue;
-    probed = try_probe(point_config(config, plan, i), threads_each(options.threads, beds));
+    probed = try_probe(point_config(config, plan, i), bed_sharing.threads_each);
   }
   const BedCost bed = probed.value_or(BedCost{});
-  const std::size_t bed_workers = std::max<std::size_t>(
-      1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), beds));
   const double beds_seconds =
-      bed.seconds * std::ceil(static_cast<double>(beds) / static_cast<double>(bed_workers));
+      bed.seconds * std::ceil(static_cast<double>(beds) / static_cast<double>(bed_sharing.workers));
+  // What the store holds already is not run again.
   const StoredPoints stored = stored_points(options.directory);
   runs -= std::min(runs, stored.done);
   const std::optional<double>& point = stored.median_seconds;
-  const std::size_t point_workers = std::max<std::size_t>(
-      1, std::min<std::size_t>(static_cast<std::size_t>(options.threads), runs));
-  const double points_seconds =
-      point ? *point * static_cast<double>(runs) / static_cast<double>(point_workers) : 0.0;
+  const double points_seconds = point
+                                    ? *point * static_cast<double>(runs) /
+                                          static_cast<double>(share(options.threads, runs).workers)
+                                    : 0.0;
   std::cout << fmt::format(
       "\nestimated cost on {} thread(s): {}{} for the beds and simulations (the analysis and the "
       "report come on top)\n",
@@ -460,8 +455,8 @@ void describe_cost(const config::Config& config, const Plan& plan, const RunOpti
     std::cout << fmt::format(
         "  {} bed(s), about {} each on {} thread(s): {:.3g} particles x {:.3g} steps at {:.3g} "
         "particle-steps/s, measured now by a {:.1f} s probe of this machine\n",
-        beds, duration_text(bed.seconds), threads_each(options.threads, beds), bed.particles,
-        bed.steps, bed.particle_steps_per_second, bed.probe_seconds);
+        beds, duration_text(bed.seconds), bed_sharing.threads_each, bed.particles, bed.steps,
+        bed.particle_steps_per_second, bed.probe_seconds);
   }
   if (point) {
     std::cout << fmt::format(

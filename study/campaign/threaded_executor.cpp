@@ -14,21 +14,11 @@
 
 #include "campaign/campaign_jobs.hpp"
 #include "campaign/interruption.hpp"
+#include "campaign/thread_sharing.hpp"
 
 namespace dmls::campaign {
 
 namespace {
-
-/// How many jobs run at a time and with how many threads each.
-struct Sharing {
-  int workers = 1;
-  int threads_each = 1;
-};
-
-Sharing share(int threads, std::size_t jobs) {
-  const int workers = std::max(1, std::min(threads, static_cast<int>(jobs)));
-  return {workers, std::max(1, threads / workers)};
-}
 
 /// Runs `work(k)` for every k < count on `sharing.workers` threads, each with its OpenMP thread
 /// count set; the first exception a job throws is rethrown here once every worker has stopped
