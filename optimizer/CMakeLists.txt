@@ -21,6 +21,7 @@ add_library(dmls_optimizer STATIC
   optimisation_terms.cpp
   optimise.cpp
   optimum_interval.cpp
+  pareto_front.cpp
   polynomial_basis.cpp
   polynomial_surface.cpp
   robust_cholesky.cpp

@@ -10,6 +10,7 @@ target_sources(dmls_tests PRIVATE
   test_noise_summary.cpp
   test_optimize.cpp
   test_optimum_interval.cpp
+  test_pareto_front.cpp
   test_polynomial.cpp
   test_sobol.cpp
   test_stochastic_kriging.cpp
