@@ -1,5 +1,8 @@
 #include "optimizer/optimisation_terms.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dmls::optimizer {
@@ -9,6 +12,20 @@ PointFunction mean_of(std::shared_ptr<const Surrogate> surrogate) {
   return [surrogate = std::move(surrogate)](const Eigen::VectorXd& x) {
     return surrogate->mean(x.transpose())(0);
   };
+}
+
+double limit_scale(const Constraint& constraint) {
+  return constraint.limit != 0.0 ? std::abs(constraint.limit) : 1.0;
+}
+
+double constraint_margin(const std::vector<Constraint>& constraints, const Eigen::VectorXd& point) {
+  double margin = std::numeric_limits<double>::infinity();
+  for (const Constraint& c : constraints) {
+    const double value = c.value(point);
+    const double slack = c.relation == Relation::at_most ? c.limit - value : value - c.limit;
+    margin = std::min(margin, slack / limit_scale(c));
+  }
+  return margin;
 }
 
 std::string to_string(Relation relation) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "optimizer/surrogate.hpp"
 
@@ -27,6 +28,15 @@ struct Constraint {
   Relation relation = Relation::at_most;
   double limit = 0.0;
 };
+
+/// The size a constraint's slack is measured against: |limit|, or 1 for a zero limit. Limits in
+/// SI units are often far below 1 (a build rate of 8e-5 m^2/s), where an absolute slack would
+/// accept a violation of percents.
+double limit_scale(const Constraint& constraint);
+
+/// How far `point` lies inside the constraints: the smallest slack (limit - g or g - limit) over
+/// limit_scale, negative where a constraint is broken; +infinity without constraints.
+double constraint_margin(const std::vector<Constraint>& constraints, const Eigen::VectorXd& point);
 
 /// The predicted mean of a surrogate as a function of one point.
 PointFunction mean_of(std::shared_ptr<const Surrogate> surrogate);

@@ -9,13 +9,6 @@
 namespace dmls::optimizer {
 namespace {
 
-/// Constraint tolerances are relative to the limit (absolute for a zero limit): limits in SI
-/// units are often far below 1 (a build rate of 8e-5 m^2/s), where an absolute tolerance would
-/// accept a violation of percents.
-double scale(const Constraint& constraint) {
-  return constraint.limit != 0.0 ? std::abs(constraint.limit) : 1.0;
-}
-
 /// The problem on the unit cube of the variables, as NLopt functions (minimised, c(u) <= 0).
 class CubeProblem {
  public:
@@ -52,7 +45,7 @@ class CubeProblem {
     for (std::size_t k = 0; k < violations_.size(); ++k) {
       try {
         optimiser.add_inequality_constraint(call_nlopt_function, &violations_[k],
-                                            tolerance * scale(constraints_[k]));
+                                            tolerance * limit_scale(constraints_[k]));
       } catch (const std::invalid_argument&) {
         throw std::invalid_argument(
             "NLopt algorithm " + nlopt_name(optimiser.get_algorithm()) +
@@ -65,7 +58,7 @@ class CubeProblem {
     std::vector<ConstraintResult> results;
     for (const Constraint& c : constraints_) {
       const double value = c.value(point(u));
-      const double slack = tolerance * scale(c);
+      const double slack = tolerance * limit_scale(c);
       const double excess = c.relation == Relation::at_most ? value - c.limit : c.limit - value;
       results.push_back({c.name, value, c.relation, c.limit, excess <= slack,
                          std::abs(value - c.limit) <= slack});

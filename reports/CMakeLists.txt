@@ -26,6 +26,7 @@ add_library(dmls_reports STATIC
   snapshot_reader.cpp
   text_file.cpp
   vtk_polydata.cpp
+  zero_contour.cpp
 )
 target_include_directories(dmls_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dmls_reports

@@ -121,6 +121,10 @@ OptimumRecord optimum_record(const json& file) {
     o.predicted.push_back({name, p.at("unit"), p.at("mean"), p.at("sd")});
   }
   if (file.contains("verification")) o.verification = verification(file.at("verification"));
+  if (file.contains("trade_off")) {
+    const json& t = file.at("trade_off");
+    o.trade_off = TradeOffRecord{t.at("response"), t.at("unit"), t.at("sense"), t.at("at_optimum")};
+  }
   return o;
 }
 

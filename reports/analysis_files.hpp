@@ -15,6 +15,18 @@
 
 namespace dmls::reports {
 
+/// The folder of a campaign store that holds the analysis tables: the surrogates' predictions
+/// (loo_, surrogate_grid_, slice_<response>...csv), sensitivity.csv, main_effects.csv and the
+/// trade-off's pareto.csv. The campaign writes them there and the report reads them from there,
+/// so the store's root keeps the few files a user opens first (docs/output.md).
+inline constexpr const char* kAnalysisFolder = "analysis";
+
+/// `name` in the analysis folder of the store at `store` (relative when `store` is empty).
+inline std::filesystem::path analysis_file(const std::filesystem::path& store,
+                                           const std::string& name) {
+  return store / kAnalysisFolder / name;
+}
+
 /// One model `surrogate.model = "auto"` tried: its leave-one-out RMSE, or why it failed.
 struct CandidateModel {
   std::string model{};
@@ -102,6 +114,15 @@ struct Verification {
   std::vector<VerifiedConstraint> constraints{};
 };
 
+/// optimum.json's `trade_off` (optimize.trade_off): the second goal and its value at the optimum;
+/// the front itself is pareto.csv.
+struct TradeOffRecord {
+  std::string response{};
+  std::string unit{};   ///< SI
+  std::string sense{};  ///< minimize or maximize
+  double at_optimum = 0.0;
+};
+
 struct OptimumRecord {
   std::string objective{};
   std::string sense{};  ///< minimize or maximize
@@ -112,6 +133,7 @@ struct OptimumRecord {
   std::vector<OptimumConstraint> constraints{};
   std::vector<PredictionAtOptimum> predicted{};
   std::optional<Verification> verification{};
+  std::optional<TradeOffRecord> trade_off{};
 };
 
 /// The record `read` makes of a JSON file of the store, when the file exists; a malformed one (a

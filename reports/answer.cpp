@@ -16,6 +16,8 @@ using nlohmann::json;
 
 /// Three significant digits: what a machine's settings and a response's scatter can use.
 constexpr int kDigits = 3;
+/// A trade-off this much (relative) better than the optimum's is worth an alternative setting.
+constexpr double kClearlyBetterTradeOff = 0.01;
 /// The normal quantile of a two-sided 95 % interval.
 constexpr double kZ95 = 1.959964;
 
@@ -205,6 +207,66 @@ void add_model(const json& optimum, const std::string& objective, Answer& answer
   }
 }
 
+/// What the second goal costs (optimum.json `trade_off`): the front's two ends and where the
+/// recommended settings sit between them.
+void add_trade_off(const json& optimum, const std::string& objective, Answer& answer) {
+  if (!optimum.contains("trade_off")) return;
+  const json& t = optimum.at("trade_off");
+  const std::string name = t.at("response"), unit = t.value("unit", std::string());
+  const std::string objective_unit = response_unit(optimum, objective);
+  const json& front = t.at("front");
+  if (front.empty()) {
+    answer.statements.push_back(
+        {"trade-off",
+         fmt::format("no front of {} against {}: no level of it could be met", objective, name)});
+    return;
+  }
+  const json &first = front.front(), &last = front.back();
+  const double at_optimum = t.at("at_optimum");
+  answer.statements.push_back(
+      {"trade-off",
+       fmt::format("along the front of {} points (tables/pareto.csv), {} from {} to {} goes with "
+                   "{} from {} to {}; the recommended settings give {} {}",
+                   front.size(), name, shown(first.at("trade_off"), unit),
+                   shown(last.at("trade_off"), unit), objective,
+                   shown(first.at("objective"), objective_unit),
+                   shown(last.at("objective"), objective_unit), name, shown(at_optimum, unit))});
+  // A front point within one run's noise of the optimum's objective is as good as far as the
+  // campaign can tell; one with a clearly better trade-off is worth saying.
+  const json& predicted = optimum.at("predicted").at(objective);
+  const double best = predicted.at("mean"), sd = predicted.at("sd");
+  const bool maximise = optimum.at("objective_response").at("sense") == "maximize";
+  const bool more_is_better = t.at("sense") == "maximize";
+  const json* alternative = nullptr;
+  for (const json& p : front) {
+    const double value = p.at("objective");
+    if (maximise ? value < best - sd : value > best + sd) continue;
+    const double traded = p.at("trade_off");
+    const double reference =
+        alternative ? (*alternative).at("trade_off").get<double>() : at_optimum;
+    if (more_is_better ? traded > reference : traded < reference) alternative = &p;
+  }
+  if (alternative == nullptr || std::abs(alternative->at("trade_off").get<double>() - at_optimum) <=
+                                    kClearlyBetterTradeOff * std::abs(at_optimum)) {
+    return;
+  }
+  const json units = optimum.value("units", json::object());
+  std::string where;
+  for (const AnswerSetting& s : answer.settings) {  // in the order of the recommended settings
+    if (s.position == "fixed") continue;
+    where += fmt::format(
+        "{}{} = {}", where.empty() ? "" : ", ", s.factor,
+        shown(alternative->at("point").at(s.factor), units.value(s.factor, std::string())));
+  }
+  answer.statements.push_back(
+      {"as good within the noise",
+       fmt::format("{} gives {} {} (recommended: {}) at a predicted {} of {}, within the sd of "
+                   "one run ({}) of the optimum's",
+                   where, name, shown(alternative->at("trade_off"), unit), shown(at_optimum, unit),
+                   objective, shown(alternative->at("objective"), objective_unit),
+                   shown(sd, objective_unit))});
+}
+
 void add_better_point(const json& optimum, const std::string& objective, Answer& answer) {
   if (!optimum.contains("better_point_run")) return;
   const json& b = optimum.at("better_point_run");
@@ -279,6 +341,7 @@ Answer compose_answer(const json& optimum) {
   }
   add_verification(optimum, name, answer);
   answer.statements.push_back({"limits", limits_text(optimum, answer.settings)});
+  add_trade_off(optimum, name, answer);
   for (const AnswerSetting& s : answer.settings) {
     if (s.position != "lower" && s.position != "upper") continue;
     answer.warnings.push_back(

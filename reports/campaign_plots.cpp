@@ -8,6 +8,7 @@
 
 #include "reports/plot_style.hpp"
 #include "reports/simulation_plots.hpp"
+#include "reports/zero_contour.hpp"
 
 namespace dmls::reports {
 
@@ -377,6 +378,17 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
   return plot;
 }
 
+/// The zero line of a margin on the grid xs × ys (x in the outer loop) as segments separated by
+/// blank lines, which gnuplot draws as separate lines.
+PlotData boundary_data(const std::string& file, const std::vector<double>& xs,
+                       const std::vector<double>& ys, const std::vector<double>& margins) {
+  std::string text = "x,y\n";
+  for (const Segment& s : zero_contour(xs, ys, margins)) {
+    text += fmt::format("{:.17g},{:.17g}\n{:.17g},{:.17g}\n\n", s[0], s[1], s[2], s[3]);
+  }
+  return {file, text};
+}
+
 /// Holds predictions inside a response's range and counts those it moved.
 class RangeClip {
  public:
@@ -416,12 +428,14 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
                                        const std::vector<std::pair<std::string, double>>& optimum,
                                        const ResponseRange& range) {
   const std::string& name = files.responses[response];
-  const fs::path grid_file = files.directory / fmt::format("surrogate_grid_{}.csv", name);
+  const fs::path grid_file =
+      analysis_file(files.directory, fmt::format("surrogate_grid_{}.csv", name));
   if (!fs::exists(grid_file)) return std::nullopt;
   const CsvFile grid = CsvFile::read(grid_file);
-  if (grid.header().size() != 4 || grid.rows() == 0) {
-    throw std::runtime_error(
-        fmt::format("{}: expected the columns <factor A>,<factor B>,mean,sd", grid_file.string()));
+  const bool constrained = grid.header().size() == 5 && grid.header()[4] == "margin";
+  if ((grid.header().size() != 4 && !constrained) || grid.rows() == 0) {
+    throw std::runtime_error(fmt::format(
+        "{}: expected the columns <factor A>,<factor B>,mean,sd[,margin]", grid_file.string()));
   }
   const std::string a = grid.header()[0], b = grid.header()[1];
   const auto ja = factor_index(files, a), jb = factor_index(files, b);
@@ -433,14 +447,21 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
   const double sr = files.response_unit(response).scale;
   std::size_t scan = 1;
   while (scan < grid.rows() && grid.number(scan, a) == grid.number(0, a)) ++scan;
-  CsvTable table({a, b, "mean", "sd"});
+  CsvTable table({a, b, "mean", "sd", "margin"});
   double lowest = std::numeric_limits<double>::infinity();
   RangeClip clip(range);
+  std::size_t excluded = 0;
+  std::vector<double> xs, ys, margins;
   for (std::size_t r = 0; r < grid.rows(); ++r) {
     const double mean = clip(grid.number(r, "mean")) * sr;
     lowest = std::min(lowest, mean);
+    const double margin = constrained ? grid.number(r, "margin") : 1.0;
+    if (margin < 0.0) ++excluded;
+    if (r % scan == 0) xs.push_back(grid.number(r, a) * sa);
+    if (r < scan) ys.push_back(grid.number(r, b) * sb);
+    margins.push_back(margin);
     table.add_row(
-        {grid.number(r, a) * sa, grid.number(r, b) * sb, mean, grid.number(r, "sd") * sr});
+        {grid.number(r, a) * sa, grid.number(r, b) * sb, mean, grid.number(r, "sd") * sr, margin});
   }
   Plot plot;
   plot.name = "surrogate_map_" + name;
@@ -453,6 +474,13 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
       optimum.empty() ? "the centre of the design space" : "the optimum",
       optimum.empty() ? "" : " and the optimum (cyan cross)");
   plot.caption += clip.note(name, "the map", files.response_unit(response));
+  if (excluded > 0) {
+    plot.caption += fmt::format(
+        " Grey crosses: settings the optimisation's constraints exclude ({:.0f} % of the map, "
+        "judged on the surrogates and exact formulas at the held values of the other factors); "
+        "dashed line: the constraints' boundary.",
+        100.0 * static_cast<double>(excluded) / static_cast<double>(grid.rows()));
+  }
   plot.width = 900;
   plot.height = 700;
   const std::string data = "surrogate_map_" + name + ".csv";
@@ -475,6 +503,15 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
         "\"#00e5ff\" nocontours title \"optimum\"",
         name, gnuplot_quoted(a), gnuplot_quoted(b), lowest);
   }
+  if (excluded > 0) {
+    plot.data.push_back(boundary_data("boundary_" + name + ".csv", xs, ys, margins));
+    markers += fmt::format(
+        ", \\\n       \"{0}\" every 2:2 using 1:2:($5 < 0 ? {1:.17g} : NaN) with points pt 2 "
+        "ps 0.8 lw 1.5 lc rgb \"#9a9a9a\" nocontours title \"excluded\", \\\n       "
+        "\"boundary_{2}.csv\" using 1:2:({1:.17g}) with lines dt 2 lw 3 lc rgb \"#00e5ff\" "
+        "nocontours title \"constraint boundary\"",
+        data, lowest, name);
+  }
   plot.commands =
       std::string(plot_style::kTemperaturePalette) +
       "  set view map\n  set pm3d at b\n  set contour base\n"
@@ -483,12 +520,106 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
       factor_range(files, *ja, "x") + factor_range(files, *jb, "y") +
       fmt::format("  set cblabel {}\n", gnuplot_quoted(response_label(files, response))) +
       // Below the map the key covers neither points nor contours.
-      "  set bmargin 6\n  set key at screen 0.45, 0.05 center horizontal\n"
+      "  set bmargin 7\n  set key at screen 0.45, 0.06 center center horizontal maxrows 2\n"
       "  splot \"" +
       data +
       "\" using 1:2:3 with pm3d notitle nocontours, \\\n"
       "        \"\" using 1:2:3 with lines nosurface lc rgb \"#222222\" notitle" +
       markers + "\n";
+  return plot;
+}
+
+/// Each point's mean over its replicates (points.csv) of two responses, with the point's kind.
+PlotData point_means_data(const CampaignFiles& files, std::size_t x, std::size_t y) {
+  const CsvFile means = CsvFile::read(files.directory / "points.csv");
+  const std::string& xs = files.responses[x];
+  const std::string& ys = files.responses[y];
+  CsvTable table({"kind", xs, ys});
+  for (std::size_t r = 0; r < means.rows(); ++r) {
+    if (!(means.number(r, "n") > 0)) continue;
+    table.add_row({means.text(r, "kind"),
+                   means.number(r, xs + "_mean") * files.response_unit(x).scale,
+                   means.number(r, ys + "_mean") * files.response_unit(y).scale});
+  }
+  return plot_data("point_means.csv", table);
+}
+
+std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumRecord& optimum,
+                                   const ResponseRange& range) {
+  if (!optimum.trade_off) return std::nullopt;
+  const TradeOffRecord& trade = *optimum.trade_off;
+  const fs::path front_file = analysis_file(files.directory, "pareto.csv");
+  if (!fs::exists(front_file)) return std::nullopt;
+  const CsvFile front = CsvFile::read(front_file);
+  const auto objective =
+      std::find(files.responses.begin(), files.responses.end(), optimum.objective);
+  const auto traded = std::find(files.responses.begin(), files.responses.end(), trade.response);
+  if (front.rows() == 0 || objective == files.responses.end() || traded == files.responses.end()) {
+    return std::nullopt;
+  }
+  const std::size_t ko = static_cast<std::size_t>(objective - files.responses.begin());
+  const std::size_t kt = static_cast<std::size_t>(traded - files.responses.begin());
+  const double so = files.response_unit(ko).scale, st = files.response_unit(kt).scale;
+  CsvTable table({trade.response, optimum.objective, "low", "high"});
+  RangeClip clip(range);
+  for (std::size_t r = 0; r < front.rows(); ++r) {
+    const double mean = front.number(r, optimum.objective);
+    const double band = 2.0 * front.number(r, optimum.objective + "_sd");
+    table.add_row({front.number(r, trade.response) * st, mean * so, clip(mean - band, false) * so,
+                   clip(mean + band, false) * so});
+  }
+  CsvTable chosen({trade.response, optimum.objective});
+  chosen.add_row({trade.at_optimum * st, optimum.objective_value * so});
+
+  std::string limits, shading;
+  for (const OptimumConstraint& c : optimum.constraints) {
+    if (c.response != trade.response) continue;
+    const double at = c.limit * st;
+    limits += fmt::format("{}{} {} {}", limits.empty() ? "" : " and ",
+                          c.relation == "at_least" ? "at least" : "at most", rounded(at, 4),
+                          files.response_unit(kt).unit);
+    const std::string from = c.relation == "at_least" ? std::string("graph 0, graph 0")
+                                                      : fmt::format("first {:.17g}, graph 0", at);
+    const std::string to = c.relation == "at_least" ? fmt::format("first {:.17g}, graph 1", at)
+                                                    : std::string("graph 1, graph 1");
+    shading += fmt::format(
+        "  set object rect from {0} to {1} fc rgb \"#bbbbbb\" fs transparent solid 0.35 "
+        "noborder behind\n  set arrow from first {2:.17g}, graph 0 to first {2:.17g}, graph 1 "
+        "nohead dt 2 lw 2 lc rgb \"#333333\" front\n",
+        from, to, at);
+  }
+  Plot plot;
+  plot.name = "trade_off";
+  plot.title = fmt::format("The trade-off: {} against {}", optimum.objective, trade.response);
+  plot.caption = fmt::format(
+      "Black line: the best {} the surrogates predict at each level of {} ({} is better), with "
+      "the band of ±2σ of one run, held inside the values the response can take "
+      "(tables/pareto.csv; each point of the line is an optimum with {} held at least as good "
+      "as its level). Markers: each finished point's mean over its replicate beds "
+      "(points.csv). Cyan star: the recommended settings{}.{}{}",
+      response_label(files, ko), response_label(files, kt),
+      trade.sense == "maximize" ? "more" : "less", trade.response,
+      limits.empty() ? ""
+                     : fmt::format(", which meet the limit on {} ({})", trade.response, limits),
+      limits.empty() ? ""
+                     : " Grey: the side of that limit the campaign excludes; the front goes "
+                       "past it to show what the limit costs.",
+      kKindLegend);
+  plot.width = 900;
+  plot.height = 600;
+  plot.data.push_back(plot_data("pareto.csv", table));
+  plot.data.push_back(plot_data("recommended.csv", chosen));
+  plot.data.push_back(point_means_data(files, kt, ko));
+  plot.commands =
+      std::string(kKindFilter) + kScatterMargins + shading +
+      panel_labels(response_label(files, kt), response_label(files, ko)) +
+      "  set grid\n  set key outside bottom center horizontal\n  plot \"pareto.csv\" using 1:3:4 "
+      "with filledcurves fc rgb \"#999999\" fs transparent solid 0.3 noborder title \"±2σ of "
+      "one run\", \\\n       \"pareto.csv\" using 1:2 with linespoints lw 2 pt 7 ps 0.8 lc rgb "
+      "\"#000000\" title \"front (surrogates)\", \\\n       " +
+      kind_clauses(files, "point_means.csv", trade.response, optimum.objective, true) +
+      ", \\\n       \"recommended.csv\" using 1:2 with points pt 3 ps 3.5 lw 3 lc rgb "
+      "\"#00b8d4\" title \"recommended\"\n";
   return plot;
 }
 
@@ -518,7 +649,7 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
   RangeClip clip(range);
   for (std::size_t j = 0; j < files.factors.size(); ++j) {
     const std::string& key = files.factors[j].key;
-    const fs::path file = files.directory / fmt::format("slice_{}_{}.csv", name, key);
+    const fs::path file = analysis_file(files.directory, fmt::format("slice_{}_{}.csv", name, key));
     if (!fs::exists(file)) continue;
     const CsvFile slice = CsvFile::read(file);
     CsvTable table({key, "mean", "low", "high"});
@@ -582,7 +713,7 @@ std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile&
 
 std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t response) {
   const std::string& name = files.responses[response];
-  const fs::path file = files.directory / fmt::format("loo_{}.csv", name);
+  const fs::path file = analysis_file(files.directory, fmt::format("loo_{}.csv", name));
   if (!fs::exists(file)) return std::nullopt;
   const CsvFile loo = CsvFile::read(file);
   const double sr = files.response_unit(response).scale;

@@ -45,6 +45,12 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
 /// centre, as the campaign chose when it wrote them), from slice_<response>_<factor key>.csv.
 std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_t response,
                                           bool through_optimum, const ResponseRange& range = {});
+/// The trade-off (optimize.trade_off): the Pareto front of the objective against the second goal
+/// on the surrogates (pareto.csv, ±2σ of one run held inside the objective's `range`), each
+/// finished point's mean, the recommended point, and the trade-off's own limits with their
+/// infeasible side shaded. Nothing without a trade-off or a front.
+std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumRecord& optimum,
+                                   const ResponseRange& range);
 /// Leave-one-out predictions (±2σ) against the observed values, from loo_<response>.csv.
 std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t response);
 /// Main-effect curves of one response (main_effects.csv), one panel per factor.

@@ -380,7 +380,7 @@ std::string point_folder_name(int id) {
 
 /// Every campaign plot whose input exists, in the order of the report.
 struct CampaignPlots {
-  std::vector<PlotOutcome> overview, quality, surfaces, sensitivity, point;
+  std::vector<PlotOutcome> trade_off, overview, quality, surfaces, sensitivity, point;
 };
 
 /// The plots of the surrogates' predictions of every fitted response (surrogate_tables in the
@@ -427,6 +427,16 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
     notes.push_back("No point has finished, so there is nothing to plot.");
     return plots;
   }
+  if (optimum) {
+    ResponseRange range;
+    for (const FittedResponse& fitted :
+         surrogates ? surrogates->responses : std::vector<FittedResponse>{}) {
+      if (fitted.name == optimum->objective) range = {fitted.minimum, fitted.maximum};
+    }
+    if (auto p = trade_off_plot(files, *optimum, range)) {
+      plots.trade_off.push_back(folder.draw(*p));
+    }
+  }
   plots.overview.push_back(folder.draw(design_matrix_plot(files)));
   for (std::size_t k = 0; k < files.responses.size(); ++k) {
     plots.overview.push_back(folder.draw(response_factor_plot(files, k)));
@@ -439,12 +449,12 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
           optimum ? optimum->constraints : std::vector<OptimumConstraint>{})));
     }
   }
-  const auto sensitivity_file = files.directory / "sensitivity.csv";
+  const auto sensitivity_file = analysis_file(files.directory, "sensitivity.csv");
   const std::optional<CsvFile> sensitivity =
       fs::exists(sensitivity_file) ? std::optional<CsvFile>(CsvFile::read(sensitivity_file))
                                    : std::nullopt;
   if (surrogates) draw_surrogate_plots(files, folder, *surrogates, optimum, plots, notes);
-  const auto effects_file = files.directory / "main_effects.csv";
+  const auto effects_file = analysis_file(files.directory, "main_effects.csv");
   const std::optional<CsvFile> effects =
       fs::exists(effects_file) ? std::optional<CsvFile>(CsvFile::read(effects_file)) : std::nullopt;
   for (std::size_t k = 0; k < files.responses.size(); ++k) {
@@ -468,7 +478,7 @@ void add_plots(HtmlPage& page, const std::vector<PlotOutcome>& plots, const fs::
 }
 
 void add_sensitivity_table(HtmlPage& page, const CampaignFiles& files) {
-  const fs::path file = files.directory / "sensitivity.csv";
+  const fs::path file = analysis_file(files.directory, "sensitivity.csv");
   if (!fs::exists(file)) {
     page.notice("No sensitivity analysis was made (sensitivity.csv is absent).");
     return;
@@ -495,15 +505,6 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   const std::optional<SurrogateRecords> surrogates = read_surrogate_records(directory);
   const std::optional<OptimumRecord> optimum = read_optimum_record(directory);
   write_display_tables(files);
-  HtmlPage page(
-      fmt::format("Campaign report: {}", files.manifest.value("campaign", std::string())));
-  add_answer(page, files, read_answer(directory));
-  add_purpose(page, files, options);
-  add_tables(page, files);
-  add_problems(page, files);
-  add_surrogates(page, surrogates);
-  add_optimum(page, files, optimum);
-
   const std::vector<ChosenPoint> chosen = chosen_points(files);
   const std::optional<ChosenPoint> detailed = detailed_point(chosen);
   const PlotFolder folder(directory / "plots", options.gnuplot);
@@ -513,10 +514,23 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   } else {
     outcome.notes.push_back("Plots are switched off in the campaign file (report.plots = false).");
   }
-  for (const auto* group :
-       {&plots.overview, &plots.quality, &plots.surfaces, &plots.sensitivity, &plots.point}) {
+  for (const auto* group : {&plots.trade_off, &plots.overview, &plots.quality, &plots.surfaces,
+                            &plots.sensitivity, &plots.point}) {
     for (const std::string& line : skipped_plots(*group)) outcome.skipped_plots.push_back(line);
   }
+
+  HtmlPage page(
+      fmt::format("Campaign report: {}", files.manifest.value("campaign", std::string())));
+  add_answer(page, files, read_answer(directory));
+  if (!plots.trade_off.empty()) {
+    page.heading("The trade-off");
+    add_plots(page, plots.trade_off, folder.path(), "plots/");
+  }
+  add_purpose(page, files, options);
+  add_tables(page, files);
+  add_problems(page, files);
+  add_surrogates(page, surrogates);
+  add_optimum(page, files, optimum);
 
   page.heading("Plots");
   add_skipped_notice(page, outcome.skipped_plots.size());

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "reports/analysis_files.hpp"
 #include "reports/csv_table.hpp"
 
 namespace dmls::reports {
@@ -65,6 +66,12 @@ void write_display_tables(const CampaignFiles& files) {
   write(files.results, "results.csv");
   const fs::path points = files.directory / "points.csv";
   if (fs::exists(points)) write(CsvFile::read(points), "points.csv");
+  const fs::path front = analysis_file(files.directory, "pareto.csv");
+  if (fs::exists(front)) {
+    write(CsvFile::read(front), "pareto.csv");
+  } else {
+    fs::remove(folder / "pareto.csv");
+  }
 }
 
 }  // namespace dmls::reports

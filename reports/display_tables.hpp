@@ -24,8 +24,9 @@ std::optional<DisplayUnit> column_unit(const CampaignFiles& files, const std::st
 std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files, const CsvFile& csv,
                                                    const std::vector<std::string>& columns);
 
-/// Writes tables/design.csv, tables/results.csv and (when the store has it) tables/points.csv:
-/// display_rows of every column under headers "name [unit]" (ASCII units: mm^2/s).
+/// Writes tables/design.csv, tables/results.csv and (when the store has them) tables/points.csv
+/// and tables/pareto.csv (the trade-off's front): display_rows of every column under headers
+/// "name [unit]" (ASCII units: mm^2/s).
 void write_display_tables(const CampaignFiles& files);
 
 }  // namespace dmls::reports

@@ -5,6 +5,7 @@ add_library(dmls_study STATIC
   campaign/analysis_settings.cpp
   campaign/better_point.cpp
   campaign/campaign_analysis.cpp
+  campaign/campaign_front.cpp
   campaign/campaign_optimum.cpp
   campaign/campaign_jobs.cpp
   campaign/campaign_plan.cpp

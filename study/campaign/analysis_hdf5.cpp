@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "reports/analysis_files.hpp"
+
 namespace dmls::campaign {
 
 namespace fs = std::filesystem;
@@ -28,7 +30,8 @@ void write_surrogate_tables(store::Hdf5Writer& h5, const std::string& group,
                             const fs::path& directory, const std::string& response,
                             const nlohmann::json& factors) {
   const auto table = [&](const std::string& name, const std::string& file) {
-    if (fs::exists(directory / file)) write_csv(h5, group + "/" + name, directory / file);
+    const fs::path path = reports::analysis_file(directory, file);
+    if (fs::exists(path)) write_csv(h5, group + "/" + name, path);
   };
   table("loo", "loo_" + response + ".csv");
   table("grid", "surrogate_grid_" + response + ".csv");
@@ -109,11 +112,9 @@ void write_analysis_hdf5(store::Hdf5Writer& h5, const fs::path& directory) {
   }
   if (fs::exists(directory / "optimum.json"))
     write_optimum(h5, text_of(directory / "optimum.json"));
-  if (fs::exists(directory / "sensitivity.csv")) {
-    write_csv(h5, "/sensitivity", directory / "sensitivity.csv");
-  }
-  if (fs::exists(directory / "main_effects.csv")) {
-    write_csv(h5, "/main_effects", directory / "main_effects.csv");
+  for (const char* table : {"sensitivity", "main_effects"}) {
+    const fs::path path = reports::analysis_file(directory, std::string(table) + ".csv");
+    if (fs::exists(path)) write_csv(h5, std::string("/") + table, path);
   }
 }
 

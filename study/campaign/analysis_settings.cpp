@@ -88,6 +88,13 @@ AnalysisSettings read_analysis_settings(const Config& config,
   settings.verify = config.flag("optimize.verify");
   read_search_space(config, factors, settings);
   settings.constraints = read_constraints(config);
+  if (const auto trade_off = config.optional_text("optimize.trade_off")) {
+    settings.trade_off = TradeOffSettings{
+        *trade_off,
+        config.text("optimize.trade_off_sense") == "minimize" ? optimizer::Sense::minimise
+                                                              : optimizer::Sense::maximise,
+        static_cast<int>(config.integer("optimize.front_points"))};
+  }
   settings.optimiser.global_algorithm = config.optional_text("optimize.algorithm").value_or("");
   settings.optimiser.local_algorithm =
       config.optional_text("optimize.local_algorithm").value_or("");

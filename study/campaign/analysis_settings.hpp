@@ -27,6 +27,13 @@ struct ResponseConstraint {
       key{};  ///< the entry's `response` key, for messages ("optimize.constraint[1].response")
 };
 
+/// The second goal of optimize.trade_off, in its SI unit.
+struct TradeOffSettings {
+  std::string response{};
+  optimizer::Sense sense = optimizer::Sense::maximise;
+  int levels = 9;  ///< optimize.front_points
+};
+
 struct AnalysisSettings {
   bool enabled = false;  ///< the file sets a key of [surrogate] or [optimize]
   std::vector<std::string>
@@ -40,6 +47,7 @@ struct AnalysisSettings {
   std::map<std::string, optimizer::Interval> narrowed{};
   std::map<std::string, double> fixed{};
   std::vector<ResponseConstraint> constraints{};
+  std::optional<TradeOffSettings> trade_off{};
   optimizer::OptimiserSettings optimiser{};
   int rounds = 0;
   int batch = 1;

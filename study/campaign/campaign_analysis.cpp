@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <sstream>
 
+#include "campaign/campaign_front.hpp"
 #include "campaign/campaign_optimum.hpp"
 #include "campaign/refinement.hpp"
 #include "campaign/responses.hpp"
 #include "campaign/sensitivity_tables.hpp"
 #include "campaign/surrogate_tables.hpp"
 #include "optimizer/optimum_interval.hpp"
+#include "reports/analysis_files.hpp"
 #include "reports/answer.hpp"
 
 namespace dmls::campaign {
@@ -54,6 +56,14 @@ void refine(const config::Config& config, const AnalysisSettings& settings, Plan
                  first + static_cast<int>(batch->rows()) - 1);
     run_added(first, static_cast<int>(batch->rows()));
   }
+}
+
+/// Writes a table into the store's analysis folder. Stores written before 2026-12-23 kept these
+/// tables in their root: a copy there is removed, so a resumed campaign tidies its old store.
+void write_analysis_file(const CampaignStore& store, const std::string& name,
+                         const std::string& text) {
+  store.write_file(reports::analysis_file({}, name), text);
+  store.remove_file(name);
 }
 
 std::string csv_text(const reports::CsvTable& table) {
@@ -99,10 +109,12 @@ nlohmann::json optimum_record(const config::Config& config, const AnalysisSettin
                               const Plan& plan, const ResponseFits& fits,
                               const optimizer::OptimisationResult& optimum,
                               const optimizer::OptimumInterval& interval,
+                              const std::optional<CampaignFront>& front,
                               std::optional<int> verification, const Records& records) {
   nlohmann::json record =
       optimum_json(config, settings, plan, fits, optimum, verification, records);
   record["interval"] = interval_json(plan, interval);
+  if (front) record["trade_off"] = front->record;
   record["answer"] = reports::compose_answer(record).to_json();
   return record;
 }
@@ -110,9 +122,9 @@ nlohmann::json optimum_record(const config::Config& config, const AnalysisSettin
 /// Returns the optimum (every factor), through which the surrogate tables are drawn. The answer
 /// itself is printed when the run ends (study/cli), after the report.
 Eigen::VectorXd optimise_and_verify(const config::Config& config, const AnalysisSettings& settings,
-                                    Plan& plan, const Records& records, const CampaignStore& store,
+                                    const CampaignProblem& problem, Plan& plan,
+                                    const Records& records, const CampaignStore& store,
                                     const ResponseFits& fits, const RunAddedPoints& run_added) {
-  const CampaignProblem problem = make_problem(config, settings, plan, fits);
   const optimizer::OptimisationResult optimum = find_optimum(config, settings, problem);
   const std::shared_ptr<const optimizer::Surrogate>& objective =
       fits.find(*settings.objective)->model;
@@ -120,6 +132,12 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
       optimizer::optimum_interval(*objective, problem.space, settings.sense, problem.constraints,
                                   settings.optimiser, kIntervalResamples, settings.optimiser.seed,
                                   kIntervalLevel, optimizer::refit_anew(objective));
+  const std::optional<CampaignFront> front = campaign_front(settings, plan, fits, problem, optimum);
+  if (front) {
+    write_analysis_file(store, "pareto.csv", csv_text(front->table));
+  } else {
+    store.remove_file(reports::analysis_file({}, "pareto.csv"));
+  }
   std::optional<int> verification;
   if (settings.verify) {
     const Eigen::VectorXd point = verification_point(plan, optimum);
@@ -127,15 +145,15 @@ Eigen::VectorXd optimise_and_verify(const config::Config& config, const Analysis
     if (!verification) {
       verification = plan.add(point.transpose(), {PointKind::verification, 0});
       // Where the run goes while the verification runs: the settings as the answer states them.
-      const reports::Answer predicted = reports::compose_answer(
-          optimum_record(config, settings, plan, fits, optimum, interval, std::nullopt, records));
+      const reports::Answer predicted = reports::compose_answer(optimum_record(
+          config, settings, plan, fits, optimum, interval, front, std::nullopt, records));
       spdlog::info("verifying the optimum at {}: point {}", predicted.statements.front().text,
                    *verification);
       run_added(*verification, 1);
     }
   }
   const nlohmann::json record =
-      optimum_record(config, settings, plan, fits, optimum, interval, verification, records);
+      optimum_record(config, settings, plan, fits, optimum, interval, front, verification, records);
   store.write_file("optimum.json", record.dump(1) + "\n");
   return optimum.point;
 }
@@ -149,17 +167,21 @@ void analyse_campaign(const config::Config& config, const AnalysisSettings& sett
   const ResponseFits fits = fit_responses(config, settings, plan, records);
   store.write_file("surrogate.json", surrogates_json(plan, fits).dump(1) + "\n");
   Eigen::VectorXd held = design_centre(factor_space(plan));
+  std::vector<optimizer::Constraint> constraints;
   if (settings.objective) {
-    held = optimise_and_verify(config, settings, plan, records, store, fits, run_added);
+    const CampaignProblem problem = make_problem(config, settings, plan, fits);
+    held = optimise_and_verify(config, settings, problem, plan, records, store, fits, run_added);
+    constraints = problem.constraints;
   } else {
     store.remove_file("optimum.json");
+    store.remove_file(reports::analysis_file({}, "pareto.csv"));
   }
   const SensitivityTables tables =
       sensitivity_tables(fits, static_cast<unsigned long>(config.integer("campaign.seed")));
-  store.write_file("sensitivity.csv", csv_text(tables.indices));
-  store.write_file("main_effects.csv", csv_text(tables.main_effects));
-  for (const SurrogateTable& t : surrogate_tables(fits, tables.total_indices, held)) {
-    store.write_file(t.file, csv_text(t.table));
+  write_analysis_file(store, "sensitivity.csv", csv_text(tables.indices));
+  write_analysis_file(store, "main_effects.csv", csv_text(tables.main_effects));
+  for (const SurrogateTable& t : surrogate_tables(fits, tables.total_indices, held, constraints)) {
+    write_analysis_file(store, t.file, csv_text(t.table));
   }
 }
 

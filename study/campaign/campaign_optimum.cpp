@@ -32,6 +32,15 @@ optimizer::PointFunction derived_column(const config::Config& config, const Plan
   };
 }
 
+/// The names of the derived columns (energy density, build rate: exact functions of a point).
+std::vector<std::string> derived_names(const config::Config& config, const Plan& plan) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : derived_columns(point_config(config, plan, 0))) {
+    names.push_back(name);
+  }
+  return names;
+}
+
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
 }
@@ -162,26 +171,42 @@ CampaignProblem make_problem(const config::Config& config, const AnalysisSetting
   const ResponseModel& objective =
       model_of(config, fits, *settings.objective, "optimize.objective");
   problem.objective = optimizer::mean_of(objective.model);
-  std::vector<std::string> derived;
-  for (const auto& [name, value] : derived_columns(point_config(config, plan, 0))) {
-    derived.push_back(name);
-  }
+  const std::vector<std::string> derived = derived_names(config, plan);
+  const auto is_derived = [&](const std::string& name) {
+    return std::find(derived.begin(), derived.end(), name) != derived.end();
+  };
+  const auto on_trade_off = [&](const ResponseConstraint& c) {
+    return settings.trade_off && c.response == settings.trade_off->response;
+  };
   for (const ResponseConstraint& c : settings.constraints) {
-    if (std::find(derived.begin(), derived.end(), c.response) != derived.end()) {
-      add_limits(c, derived_column(config, plan, c.response), problem.derived_constraints);
-      continue;
-    }
-    const ResponseModel& model = model_of(config, fits, c.response, c.key);
     std::vector<Constraint> limits;
-    add_limits(c, optimizer::mean_of(model.model), limits);
-    for (const Constraint& limit : limits) {
-      problem.modelled_constraints.push_back(
-          {limit.name, model.model, limit.relation, limit.limit});
+    if (is_derived(c.response)) {
+      add_limits(c, derived_column(config, plan, c.response), limits);
+      problem.derived_constraints.insert(problem.derived_constraints.end(), limits.begin(),
+                                         limits.end());
+    } else {
+      const ResponseModel& model = model_of(config, fits, c.response, c.key);
+      add_limits(c, optimizer::mean_of(model.model), limits);
+      for (const Constraint& limit : limits) {
+        problem.modelled_constraints.push_back(
+            {limit.name, model.model, limit.relation, limit.limit});
+      }
+      problem.constraints.insert(problem.constraints.end(), limits.begin(), limits.end());
     }
-    problem.constraints.insert(problem.constraints.end(), limits.begin(), limits.end());
+    if (!on_trade_off(c)) {
+      problem.front_constraints.insert(problem.front_constraints.end(), limits.begin(),
+                                       limits.end());
+    }
   }
   problem.constraints.insert(problem.constraints.end(), problem.derived_constraints.begin(),
                              problem.derived_constraints.end());
+  if (settings.trade_off) {
+    const std::string& name = settings.trade_off->response;
+    problem.trade_off =
+        is_derived(name)
+            ? derived_column(config, plan, name)
+            : optimizer::mean_of(model_of(config, fits, name, "optimize.trade_off").model);
+  }
   return problem;
 }
 

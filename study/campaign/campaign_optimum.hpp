@@ -27,6 +27,11 @@ struct CampaignProblem {
   std::vector<optimizer::Constraint> derived_constraints{};
   /// The constraints on modelled responses, as models with limits (for refinement).
   std::vector<optimizer::FeasibilityModel> modelled_constraints{};
+  /// optimize.trade_off's value (exact for a derived column, else its surrogate's mean), and
+  /// the constraints its front keeps: all but those on the trade-off itself, which the front
+  /// shows the price of.
+  optimizer::PointFunction trade_off{};
+  std::vector<optimizer::Constraint> front_constraints{};
 };
 
 /// Builds the problem from the settings and the fitted surrogates. Throws config::InputError at

@@ -15,6 +15,7 @@
 #include "campaign/response_selection.hpp"
 #include "campaign/responses.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
+#include "reports/analysis_files.hpp"
 #include "reports/csv_table.hpp"
 #include "store/hdf5_writer.hpp"
 
@@ -167,10 +168,11 @@ CampaignStore::CampaignStore(fs::path directory, const Plan& plan, const config:
   refuse_unless_usable(directory_, plan, config, restart);
   if (before_writing) before_writing();
   if (fs::exists(directory_) && restart) {
-    for (const char* name : {"points", "beds"}) fs::remove_all(directory_ / name);
-    for (const char* name :
-         {"results.csv", "design.csv", "points.csv", "campaign.h5", "manifest.json",
-          "surrogate.json", "optimum.json", "sensitivity.csv", "main_effects.csv"}) {
+    for (const char* name : {"points", "beds", reports::kAnalysisFolder}) {
+      fs::remove_all(directory_ / name);
+    }
+    for (const char* name : {"results.csv", "design.csv", "points.csv", "campaign.h5",
+                             "manifest.json", "surrogate.json", "optimum.json"}) {
       fs::remove(directory_ / name);
     }
   }
@@ -187,11 +189,12 @@ void CampaignStore::record_plan(const Plan& plan, const config::Config& config) 
   write_atomically(directory_ / "manifest.json", manifest(plan, config).dump(1) + "\n");
 }
 
-void CampaignStore::write_file(const std::string& name, const std::string& text) const {
+void CampaignStore::write_file(const fs::path& name, const std::string& text) const {
+  fs::create_directories((directory_ / name).parent_path());
   write_atomically(directory_ / name, text);
 }
 
-void CampaignStore::remove_file(const std::string& name) const {
+void CampaignStore::remove_file(const fs::path& name) const {
   fs::remove(directory_ / name);
 }
 

@@ -103,9 +103,10 @@ class CampaignStore {
   std::optional<simulation::BedStart> load_bed(const std::string& fingerprint) const;
   void save_bed(const std::string& fingerprint, const simulation::BedStart& bed) const;
 
-  /// Writes a file of the store (surrogate.json, ...) atomically, or removes one gone stale.
-  void write_file(const std::string& name, const std::string& text) const;
-  void remove_file(const std::string& name) const;
+  /// Writes a file of the store (surrogate.json, analysis/loo_<response>.csv, ...; `name` is
+  /// relative to the store, its folders made as needed) atomically, or removes one gone stale.
+  void write_file(const std::filesystem::path& name, const std::string& text) const;
+  void remove_file(const std::filesystem::path& name) const;
 
   /// Rewrites design.csv, results.csv and campaign.h5 from the records, and copies the analysis
   /// outputs present in the store (surrogate.json, optimum.json, sensitivity.csv,

@@ -28,13 +28,16 @@ Eigen::MatrixXd points_along(const optimizer::UnitCube& cube, const Eigen::Vecto
   return cube.from_cube(u);
 }
 
-/// The columns of `axes`, then mean and sd, one row per point.
+/// The columns of `axes`, then mean and sd, one row per point, then the constraints' margin
+/// when there are constraints.
 reports::CsvTable prediction_table(const optimizer::Surrogate& model, const Eigen::MatrixXd& x,
-                                   const std::vector<Eigen::Index>& axes) {
+                                   const std::vector<Eigen::Index>& axes,
+                                   const std::vector<optimizer::Constraint>& constraints = {}) {
   const optimizer::FactorSpace& space = model.data().space();
   std::vector<std::string> header;
   for (const Eigen::Index j : axes) header.push_back(space.factor(j).name);
   header.insert(header.end(), {"mean", "sd"});
+  if (!constraints.empty()) header.emplace_back("margin");
   reports::CsvTable table(header);
   const optimizer::Prediction p = model.predict(x);
   const Eigen::VectorXd sd = simulation_sd(p);
@@ -42,6 +45,9 @@ reports::CsvTable prediction_table(const optimizer::Surrogate& model, const Eige
     std::vector<reports::CsvCell> row;
     for (const Eigen::Index j : axes) row.emplace_back(x(i, j));
     row.insert(row.end(), {p.mean(i), sd(i)});
+    if (!constraints.empty()) {
+      row.emplace_back(optimizer::constraint_margin(constraints, x.row(i).transpose()));
+    }
     table.add_row(std::move(row));
   }
   return table;
@@ -70,9 +76,11 @@ reports::CsvTable slice_table(const optimizer::Surrogate& model, const Eigen::Ve
   return prediction_table(model, points_along(cube, held, {factor}, steps), {factor});
 }
 
-/// Factor `axes[0]` in the outer loop, `axes[1]` in the inner, as docs/reports.md says.
+/// Factor `axes[0]` in the outer loop, `axes[1]` in the inner, as docs/reports.md says; the
+/// constraints' margin last when there are constraints.
 reports::CsvTable grid_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
-                             const std::vector<Eigen::Index>& axes) {
+                             const std::vector<Eigen::Index>& axes,
+                             const std::vector<optimizer::Constraint>& constraints) {
   Eigen::MatrixXd steps(kGridSteps * kGridSteps, 2);
   for (Eigen::Index a = 0; a < kGridSteps; ++a) {
     for (Eigen::Index b = 0; b < kGridSteps; ++b) {
@@ -80,7 +88,7 @@ reports::CsvTable grid_table(const optimizer::Surrogate& model, const Eigen::Vec
     }
   }
   const auto& cube = model.data().space().cube();
-  return prediction_table(model, points_along(cube, held, axes, steps), axes);
+  return prediction_table(model, points_along(cube, held, axes, steps), axes, constraints);
 }
 
 /// The two factors to map, in factor order: those of largest total index, else the first two.
@@ -105,7 +113,7 @@ Eigen::VectorXd design_centre(const optimizer::FactorSpace& space) {
 
 std::vector<SurrogateTable> surrogate_tables(
     const ResponseFits& fits, const std::map<std::string, std::vector<double>>& total_indices,
-    const Eigen::VectorXd& held) {
+    const Eigen::VectorXd& held, const std::vector<optimizer::Constraint>& constraints) {
   std::vector<SurrogateTable> tables;
   for (const ResponseModel& m : fits.models) {
     const optimizer::Surrogate& model = *m.model;
@@ -119,7 +127,8 @@ std::vector<SurrogateTable> surrogate_tables(
     const auto totals = total_indices.find(m.response);
     const std::vector<Eigen::Index> axes = mapped_factors(
         totals == total_indices.end() ? nullptr : &totals->second, space.dimension());
-    tables.push_back({"surrogate_grid_" + m.response + ".csv", grid_table(model, held, axes)});
+    tables.push_back(
+        {"surrogate_grid_" + m.response + ".csv", grid_table(model, held, axes, constraints)});
   }
   return tables;
 }

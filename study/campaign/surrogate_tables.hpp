@@ -28,8 +28,10 @@ Eigen::VectorXd design_centre(const optimizer::FactorSpace& space);
 /// The tables of every fitted response, through `held` (every factor, factor units). The map is
 /// over the two factors of largest total Sobol' index in `total_indices` (response -> one index
 /// per factor), over the first two for a response without indices, and absent with one factor.
+/// With `constraints` (the optimisation's), the map has a column `margin`: their
+/// optimizer::constraint_margin at each grid point, negative where the campaign excludes it.
 std::vector<SurrogateTable> surrogate_tables(
     const ResponseFits& fits, const std::map<std::string, std::vector<double>>& total_indices,
-    const Eigen::VectorXd& held);
+    const Eigen::VectorXd& held, const std::vector<optimizer::Constraint>& constraints);
 
 }  // namespace dmls::campaign

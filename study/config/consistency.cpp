@@ -399,8 +399,8 @@ class Rules {
            fmt::format("'{}' is not among campaign.responses; keep it there too", name));
     };
     for (const std::string& name : fitted) require_kept(name, "surrogate.responses");
-    if (config_.has_value("optimize.objective")) {
-      require_kept(config_.text("optimize.objective"), "optimize.objective");
+    for (const char* goal : {"optimize.objective", "optimize.trade_off"}) {
+      if (config_.has_value(goal)) require_kept(config_.text(goal), goal);
     }
     for (const char* array : {"optimize.constraint", "campaign.threshold"}) {
       for (std::size_t i = 1; i <= config_.entries(array); ++i) {
@@ -476,6 +476,14 @@ class Rules {
         (has_terms || config_.integer("optimize.rounds") > 0)) {
       fail("optimize.rounds", "optimize.constraint[1].response",
            "[optimize] needs an objective (a response to minimise or maximise)");
+    }
+    if (config_.has_value("optimize.trade_off")) {
+      if (!config_.has_value("optimize.objective")) {
+        fail("optimize.trade_off", "", "a trade-off needs an objective to trade against");
+      } else if (config_.text("optimize.trade_off") == config_.text("optimize.objective")) {
+        fail("optimize.trade_off", "optimize.objective",
+             "the trade-off is the objective itself; name a second goal");
+      }
     }
     algorithm("optimize.algorithm");
     algorithm("optimize.local_algorithm");

@@ -605,6 +605,21 @@ std::vector<KeySpec> campaign_keys() {
           .choice({"minimize", "maximize"})
           .fallback(std::string("minimize"))
           .doc("whether the objective is minimised or maximised"),
+      key("optimize.trade_off")
+          .choice(response_names())
+          .optional()
+          .doc("a second goal to trade the objective against (build_rate, energy_density or a "
+               "response): pareto.csv and the report's front of the best objective at each level "
+               "of it; its own constraints are left out of the front and drawn on it"),
+      key("optimize.trade_off_sense")
+          .choice({"minimize", "maximize"})
+          .fallback(std::string("maximize"))
+          .doc("whether more or less of the trade-off is better"),
+      key("optimize.front_points")
+          .integer()
+          .range(2, 200)
+          .fallback(std::int64_t{9})
+          .doc("levels of the trade-off at which the front's best objective is sought"),
       key("optimize.verify")
           .flag()
           .fallback(true)

@@ -497,6 +497,8 @@ rounds = 1
 # The round must add its point however little the model expects to gain (on some beds the
 # optimum is on a bound and the expected improvement is tiny).
 improvement_tolerance = 0
+trade_off = "build_rate"
+front_points = 5
 
 [[optimize.variable]]
 key = "laser.speed"
@@ -621,10 +623,40 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
   EXPECT_NEAR(number_after(predicted.out, "\ntemperature_cv"), objective,
               1e-5 * std::abs(objective));
 
-  // One sensitivity row per fitted response and factor.
-  const auto sensitivity = csv(out() / "sensitivity.csv");
+  // The trade-off against build rate v h (h = 0.06 mm) along the one free factor: the front runs
+  // from the optimum (the same point: no limit is on build rate) to faster settings, every point
+  // meets the energy-density limit the front keeps, and the temperature CV pays for the speed.
+  const auto front = csv(out() / "analysis" / "pareto.csv");
+  if (speed >= 1.0 - 1e-6) {
+    EXPECT_EQ(front.size(), 2u) << "at the fastest setting the front is the optimum alone";
+  } else {
+    ASSERT_GE(front.size(), 3u) << "a front of at least two points";
+  }
+  const auto& columns = front[0];
+  for (std::size_t r = 1; r < front.size(); ++r) {
+    const double v = std::stod(front[r][column(columns, "laser.speed")]);
+    const double rate = std::stod(front[r][column(columns, "build_rate")]);
+    EXPECT_NEAR(rate, v * 0.06e-3, 1e-9 * rate) << "the exact formula, row " << r;
+    EXPECT_LE(200.0 / (v * 0.06e-3 * 0.12e-3), 150e9 * (1 + 1e-5)) << "row " << r;
+    if (r == 1) continue;
+    EXPECT_GT(rate, std::stod(front[r - 1][column(columns, "build_rate")])) << "row " << r;
+    EXPECT_GE(std::stod(front[r][column(columns, "temperature_cv")]),
+              std::stod(front[r - 1][column(columns, "temperature_cv")]))
+        << "a front point better in both goals than its neighbour, row " << r;
+  }
+  EXPECT_NEAR(std::stod(front[1][column(columns, "temperature_cv")]),
+              optimum["objective"].get<double>(), 1e-6);
+  EXPECT_EQ(optimum["trade_off"]["response"], "build_rate");
+  EXPECT_NEAR(optimum["trade_off"]["at_optimum"].get<double>(), speed * 0.06e-3, 1e-12);
+  EXPECT_NE(first.out.find("trade-off: along the front of "), std::string::npos) << first.out;
+  EXPECT_TRUE(fs::exists(out() / "tables" / "pareto.csv"));
+  EXPECT_TRUE(fs::exists(out() / "plots" / "trade_off.png"));
+
+  // One sensitivity row per fitted response and factor, in the analysis folder, not the root.
+  const auto sensitivity = csv(out() / "analysis" / "sensitivity.csv");
   EXPECT_EQ(sensitivity.size(), 1 + 2 * surrogates["responses"].size());
-  EXPECT_TRUE(fs::exists(out() / "main_effects.csv"));
+  EXPECT_TRUE(fs::exists(out() / "analysis" / "main_effects.csv"));
+  EXPECT_FALSE(fs::exists(out() / "sensitivity.csv"));
   const std::string listing = (folder_ / "h5.txt").string();
   ASSERT_EQ(std::system(("h5dump -m %.17g -d /optimum/point/laser.speed " +
                          (out() / "campaign.h5").string() + " > " + listing)
@@ -638,7 +670,7 @@ TEST_F(Campaign, FitsOptimisesVerifiesAndResumesWithoutRunningAgain) {
                             .c_str()),
             0);
   EXPECT_EQ(number_after(dmls::testing::slurp(listing), "(0): "),
-            std::stod(csv(out() / "loo_temperature_cv.csv").at(1).at(1)));
+            std::stod(csv(out() / "analysis" / "loo_temperature_cv.csv").at(1).at(1)));
   ASSERT_EQ(
       std::system(("h5dump -n " + (out() / "campaign.h5").string() + " > " + listing).c_str()), 0);
   EXPECT_NE(dmls::testing::slurp(listing).find("/surrogate/temperature_cv/slice_laser.power/mean"),
@@ -767,6 +799,18 @@ INSTANTIATE_TEST_SUITE_P(
         OptimizeMistake{"UnknownAlgorithm",
                         "[optimize]\nobjective = \"temperature_cv\"\nalgorithm = \"GN_DIRECTX\"\n",
                         "tiny.toml:49:13: error: optimize.algorithm:"},
+        OptimizeMistake{"TradeOffWithoutObjective", "[optimize]\ntrade_off = \"build_rate\"\n",
+                        "tiny.toml:48:13: error: optimize.trade_off: a trade-off needs an "
+                        "objective"},
+        OptimizeMistake{"TradeOffIsTheObjective",
+                        "[optimize]\nobjective = \"temperature_cv\"\ntrade_off = "
+                        "\"temperature_cv\"\n",
+                        "tiny.toml:49:13: error: optimize.trade_off: the trade-off is the "
+                        "objective itself"},
+        OptimizeMistake{"OneFrontPoint",
+                        "[optimize]\nobjective = \"temperature_cv\"\ntrade_off = "
+                        "\"build_rate\"\nfront_points = 1\n",
+                        "tiny.toml:50:16: error: optimize.front_points:"},
         OptimizeMistake{"NoObjective", "[optimize]\nrounds = 2\n",
                         "tiny.toml:48:10: error: optimize.rounds: [optimize] needs an objective"},
         OptimizeMistake{"ThresholdWithoutLimits",

@@ -152,3 +152,58 @@ TEST(Answer, WithoutReplicatesOrVerificationItSaysWhatIsUnchecked) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The quickstart's optimum with its trade-off against build rate: a front from 130 to
+/// 160 mm^2/s whose second point predicts the optimum's objective within one run's sd.
+json with_trade_off(double second_objective) {
+  json optimum = quickstart_optimum();
+  const auto point = [](double power, double speed, double hatch) {
+    return json{{"laser.power", power}, {"laser.speed", speed}, {"laser.hatch", hatch}};
+  };
+  optimum["trade_off"] = {
+      {"response", "build_rate"},
+      {"unit", "m^2/s"},
+      {"sense", "maximize"},
+      {"at_optimum", 1.249e-4},
+      {"levels", 3},
+      {"file", "pareto.csv"},
+      {"front",
+       {{{"objective", 0.1625}, {"trade_off", 1.30e-4}, {"point", point(190.4, 0.955, 1.361e-4)}},
+        {{"objective", second_objective},
+         {"trade_off", 1.41e-4},
+         {"point", point(196.8, 1.0, 1.412e-4)}},
+        {{"objective", 0.0568}, {"trade_off", 1.60e-4}, {"point", point(143.1, 1.0, 1.6e-4)}}}}};
+  return optimum;
+}
+
+TEST(Answer, StatesTheTradeOffAndAFasterSettingWithinTheNoise) {
+  const Answer answer = compose_answer(with_trade_off(0.153));
+  EXPECT_EQ(statement(answer, "trade-off"),
+            "along the front of 3 points (tables/pareto.csv), build_rate from 130 mm²/s to "
+            "160 mm²/s goes with sintering_window_fraction from 0.163 to 0.0568; the recommended "
+            "settings give build_rate 125 mm²/s");
+  // 0.153 lies within the sd of one run (0.0204) of the optimum's 0.1631; 0.0568 does not.
+  EXPECT_EQ(statement(answer, "as good within the noise"),
+            "laser.power = 197 W, laser.speed = 1000 mm/s, laser.hatch = 0.141 mm gives "
+            "build_rate 141 mm²/s (recommended: 125 mm²/s) at a predicted "
+            "sintering_window_fraction of 0.153, within the sd of one run (0.0204) of the "
+            "optimum's");
+}
+
+TEST(Answer, OffersNoAlternativeBeyondTheNoise) {
+  // The second point now costs more than one run's sd; the first is within it, but its build
+  // rate (130 against 125 mm^2/s) is still better by more than a percent: it is offered.
+  const Answer answer = compose_answer(with_trade_off(0.12));
+  EXPECT_NE(statement(answer, "as good within the noise").find("build_rate 130 mm²/s"),
+            std::string::npos);
+  // Without a front point as good, nothing is offered.
+  json optimum = with_trade_off(0.12);
+  optimum["trade_off"]["front"][0]["objective"] = 0.13;
+  for (const auto& s : compose_answer(optimum).statements) {
+    EXPECT_NE(s.label, "as good within the noise") << s.text;
+  }
+}
+
+}  // namespace

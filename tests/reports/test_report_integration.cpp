@@ -38,6 +38,8 @@ std::string report_campaign() {
 objective = "temperature_cv"
 rounds = 1
 batch = 1
+trade_off = "build_rate"
+front_points = 4
 
 [[optimize.constraint]]
 response = "build_rate"
@@ -101,7 +103,8 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 }
 
 TEST_F(ReportOfACampaign, DrawsEveryPlotWithItsTableScriptAndSvg) {
-  const std::vector<std::string> expected = {"design_matrix",
+  const std::vector<std::string> expected = {"trade_off",
+                                             "design_matrix",
                                              "response_temperature_cv",
                                              "response_peak_particle_temperature",
                                              "point_temperatures",
@@ -315,7 +318,7 @@ double interpolated(const dmls::reports::CsvFile& table, const std::string& x, c
 
 TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOptimum) {
   using dmls::reports::CsvFile;
-  const CsvFile loo = CsvFile::read(store() / "loo_temperature_cv.csv");
+  const CsvFile loo = CsvFile::read(store() / "analysis" / "loo_temperature_cv.csv");
   const CsvFile results = CsvFile::read(store() / "results.csv");
   ASSERT_EQ(loo.rows(), static_cast<std::size_t>(kDesignAndRefinementPoints));
   std::vector<double> observed = loo.numbers("observed"), simulated;
@@ -328,14 +331,21 @@ TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOpti
   std::sort(simulated.begin(), simulated.end());
   EXPECT_EQ(observed, simulated);
 
-  const CsvFile grid = CsvFile::read(store() / "surrogate_grid_temperature_cv.csv");
-  EXPECT_EQ(grid.header(), (std::vector<std::string>{"laser.power", "laser.speed", "mean", "sd"}));
+  const CsvFile grid = CsvFile::read(store() / "analysis" / "surrogate_grid_temperature_cv.csv");
+  EXPECT_EQ(grid.header(),
+            (std::vector<std::string>{"laser.power", "laser.speed", "mean", "sd", "margin"}));
   EXPECT_EQ(grid.rows(), 41u * 41u);
+  // The margin is the build-rate constraint's, v h / 50 mm^2/s - 1 (h = 0.06 mm), exactly.
+  for (std::size_t r = 0; r < grid.rows(); ++r) {
+    const double rate = grid.number(r, "laser.speed") * 0.06e-3;
+    EXPECT_NEAR(grid.number(r, "margin"), rate / 50e-6 - 1.0, 1e-12) << "row " << r;
+  }
 
   const auto optimum = nlohmann::json::parse(slurp(store() / "optimum.json"));
   const double predicted = optimum.at("objective");
   for (const std::string key : {"laser.power", "laser.speed"}) {
-    const CsvFile slice = CsvFile::read(store() / ("slice_temperature_cv_" + key + ".csv"));
+    const CsvFile slice =
+        CsvFile::read(store() / "analysis" / ("slice_temperature_cv_" + key + ".csv"));
     const std::vector<double> mean = slice.numbers("mean");
     const double range =
         *std::max_element(mean.begin(), mean.end()) - *std::min_element(mean.begin(), mean.end());
@@ -358,7 +368,7 @@ TEST_F(ReportOfACampaign, APredictionOutsideTheResponsesRangeIsDrawnAtTheBoundAn
     EXPECT_TRUE(r.at("range").at(1).is_null()) << "no upper bound";
   }
   ASSERT_TRUE(found);
-  const fs::path grid_file = dir / "surrogate_grid_temperature_cv.csv";
+  const fs::path grid_file = dir / "analysis" / "surrogate_grid_temperature_cv.csv";
   const CsvFile grid = CsvFile::read(grid_file);
   std::ofstream out(grid_file);
   out << "laser.power,laser.speed,mean,sd\n";
@@ -390,9 +400,40 @@ TEST_F(ReportOfACampaign, APredictionOutsideTheResponsesRangeIsDrawnAtTheBoundAn
             std::string::npos);
 }
 
+TEST_F(ReportOfACampaign, TheMapShadesWhatTheConstraintsExcludeAndDrawsTheirBoundary) {
+  // Build rate v h >= 50 mm^2/s at h = 0.06 mm excludes speeds below 833.3 mm/s: the drawn
+  // boundary lies on that speed everywhere, and the caption says how much of the map is out.
+  std::ifstream drawn(store() / "plots" / "boundary_temperature_cv.csv");
+  ASSERT_TRUE(drawn) << "no boundary table";
+  std::string line;
+  std::getline(drawn, line);
+  EXPECT_EQ(line, "x,y");
+  int points = 0;
+  while (std::getline(drawn, line)) {
+    if (line.empty()) continue;
+    ++points;
+    EXPECT_NEAR(std::stod(line.substr(line.find(',') + 1)), 50.0 / 0.06, 1e-6) << line;
+  }
+  EXPECT_GE(points, 2 * 40) << "one segment per grid cell along the line";
+  EXPECT_NE(end_of_campaign_html_.find("Grey crosses: settings the optimisation's "
+                                       "constraints exclude (17 % of the map"),
+            std::string::npos);
+}
+
+TEST_F(ReportOfACampaign, TheTradeOffFollowsTheAnswer) {
+  const std::string& html = end_of_campaign_html_;
+  const std::size_t trade_off = html.find("<h2>The trade-off</h2>");
+  ASSERT_NE(trade_off, std::string::npos);
+  EXPECT_LT(html.find("<h2>Answer</h2>"), trade_off);
+  EXPECT_LT(trade_off, html.find("Purpose and inputs"));
+  EXPECT_TRUE(fs::exists(store() / "tables" / "pareto.csv"));
+  EXPECT_NE(slurp(store() / "tables" / "pareto.csv").find("build_rate [mm^2/s]"),
+            std::string::npos);
+}
+
 TEST_F(ReportOfACampaign, AStoreWithoutTheAnalysisSaysSo) {
   const fs::path dir = copy_of_store("without_analysis");
-  for (const char* file : {"surrogate.json", "optimum.json", "sensitivity.csv"}) {
+  for (const char* file : {"surrogate.json", "optimum.json", "analysis/sensitivity.csv"}) {
     fs::remove(dir / file);
   }
   fs::remove_all(dir / "plots");
@@ -457,8 +498,7 @@ TEST_F(ReportOfACampaign, APointsDirectoryGetsASimulationReport) {
   const std::string script = slurp(point / "plots" / "bed_top_temperature.gp");
   EXPECT_NE(script.find("set object 1 rect from 0.06,0.06 to 0.3,0.24"), std::string::npos)
       << script;
-  EXPECT_NE(html.find("The dashed rectangle is the scan area (0.24 x 0.18 mm)"),
-            std::string::npos);
+  EXPECT_NE(html.find("The dashed rectangle is the scan area (0.24 x 0.18 mm)"), std::string::npos);
 }
 
 TEST(ReportCommand, RefusesADirectoryThatIsNoOutput) {
