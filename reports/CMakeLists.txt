@@ -15,16 +15,19 @@ add_library(dmls_reports STATIC
   gnuplot.cpp
   hdf5_file.cpp
   html_page.cpp
+  input_differences.cpp
   paraview_export.cpp
   plot.cpp
   plot_section.cpp
   report.cpp
   sha256.cpp
+  shared_points.cpp
   simulation_files.cpp
   simulation_plots.cpp
   simulation_report.cpp
   snapshot_reader.cpp
   text_file.cpp
+  text_table.cpp
   vtk_polydata.cpp
 )
 target_include_directories(dmls_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

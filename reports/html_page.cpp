@@ -25,6 +25,7 @@ figcaption { font-size: 0.9em; color: #444; }
 .notice { background: #fff4d6; border-left: 4px solid #e0a800; padding: 0.4em 0.8em; }
 table.terms th { text-align: left; }
 table.terms td { text-align: left; }
+table.texts td { text-align: left; vertical-align: top; }
 pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
 )";
 
@@ -84,9 +85,10 @@ void HtmlPage::definitions(const std::vector<std::pair<std::string, std::string>
 }
 
 void HtmlPage::table(const std::vector<std::string>& header,
-                     const std::vector<std::vector<std::string>>& rows) {
+                     const std::vector<std::vector<std::string>>& rows, CellAlignment alignment) {
   // Wide tables (a results table with every response) scroll instead of leaving the page.
-  body_ += "<div class=\"wide\"><table>\n<tr>";
+  body_ += alignment == CellAlignment::texts ? "<div class=\"wide\"><table class=\"texts\">\n<tr>"
+                                             : "<div class=\"wide\"><table>\n<tr>";
   for (const std::string& h : header) body_ += fmt::format("<th>{}</th>", html_escaped(h));
   body_ += "</tr>\n";
   for (const auto& row : rows) {

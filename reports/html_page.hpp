@@ -9,6 +9,10 @@
 
 namespace dmls::reports {
 
+/// How the cells of a table line up: numbers on the right (all but the first column), or texts
+/// (values as written, sentences) on the left.
+enum class CellAlignment { numbers, texts };
+
 class HtmlPage {
  public:
   explicit HtmlPage(std::string title);
@@ -20,7 +24,8 @@ class HtmlPage {
   void bullet_list(const std::vector<std::string>& items);
   void definitions(const std::vector<std::pair<std::string, std::string>>& terms);
   void table(const std::vector<std::string>& header,
-             const std::vector<std::vector<std::string>>& rows);
+             const std::vector<std::vector<std::string>>& rows,
+             CellAlignment alignment = CellAlignment::numbers);
   void preformatted(const std::string& text);
   /// Embeds the PNG file as a data: URI; throws std::runtime_error when it cannot be read.
   void figure(const std::filesystem::path& png, const std::string& caption);
