@@ -5,9 +5,12 @@ add_library(dmls_reports STATIC
   base64.cpp
   analysis_files.cpp
   answer.cpp
+  campaign_comparison.cpp
   campaign_files.cpp
   campaign_plots.cpp
   campaign_report.cpp
+  compare_report.cpp
+  comparison.cpp
   csv_reader.cpp
   csv_table.cpp
   display_tables.cpp
@@ -22,6 +25,7 @@ add_library(dmls_reports STATIC
   report.cpp
   sha256.cpp
   shared_points.cpp
+  simulation_comparison.cpp
   simulation_files.cpp
   simulation_plots.cpp
   simulation_report.cpp
