@@ -152,6 +152,17 @@ std::filesystem::path output_directory(const Arguments& args, const config::Conf
   return std::filesystem::path("out") / std::filesystem::path(args.input).stem();
 }
 
+/// The input as run, in the output directory: `dmls-study compare` compares two simulations'
+/// inputs from these copies, since the file named in summary.json may have changed since.
+void keep_input_copy(const std::string& input, const std::filesystem::path& directory) {
+  namespace fs = std::filesystem;
+  fs::create_directories(directory);
+  const fs::path copy = directory / "input.toml";
+  // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
+  if (fs::exists(copy) && fs::equivalent(input, copy)) return;
+  fs::copy_file(input, copy, fs::copy_options::overwrite_existing);
+}
+
 int simulate_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
@@ -161,6 +172,7 @@ int simulate_command(const Arguments& args) {
       directory.string()));
   try {
     const auto progress = [](const std::string& line) { spdlog::info("{}", line); };
+    keep_input_copy(args.input, directory);
     const simulation::SimulationResult result =
         simulation::run_simulation(*config, directory, progress);
     for (const std::string& warning : result.warnings) spdlog::warn("{}", warning);
