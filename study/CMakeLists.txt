@@ -93,7 +93,7 @@ target_link_libraries(dmls_study
   PRIVATE dmls_warnings tomlplusplus::tomlplusplus PkgConfig::UDUNITS GSL::gsl
           hdf5::hdf5 spdlog::spdlog)
 
-add_library(dmls_cli STATIC cli/command_line.cpp cli/report_command.cpp)
+add_library(dmls_cli STATIC cli/command_line.cpp cli/compare_command.cpp cli/report_command.cpp)
 target_compile_definitions(dmls_cli PRIVATE DMLS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dmls_cli PUBLIC dmls_study PRIVATE dmls_warnings CLI11::CLI11 spdlog::spdlog
                                                          OpenMP::OpenMP_CXX)

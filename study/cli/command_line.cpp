@@ -26,6 +26,7 @@
 #include "campaign/slurm_script.hpp"
 #include "campaign/store_merge.hpp"
 #include "campaign/threaded_executor.hpp"
+#include "cli/compare_command.hpp"
 #include "cli/report_command.hpp"
 #include "config/listing.hpp"
 #include "config/loader.hpp"
@@ -66,6 +67,7 @@ struct Arguments {
   std::string response;                  ///< `predict --response NAME`
   std::string points;                    ///< `--points 1-12`: a slice of the design
   std::vector<std::string> partials;     ///< `merge DIR [PARTIAL...]`
+  std::vector<std::string> compared;     ///< `compare DIR1 DIR2`
   int points_per_task = 4;               ///< `slurm --points-per-task`
   int rank_timeout = 60;                 ///< seconds a rank running a job may stay silent
   bool list_validations = false;
@@ -540,6 +542,18 @@ int run(int argc, char** argv) {
   report->add_option("dir", args.report_dir, "output directory of a campaign or simulation")
       ->required();
 
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "two campaigns or two simulations side by side: the inputs that differ, the optimum of "
+      "each, the responses at the points both ran (campaigns) or the headline numbers "
+      "(simulations); text on standard output and an HTML page");
+  compare->add_option("dirs", args.compared, "the two output directories, A then B (B - A)")
+      ->required()
+      ->expected(2);
+  compare->add_option("-o,--output", args.output,
+                      std::string("HTML page to write (default: ") + kDefaultComparisonPage +
+                          " in the current directory)");
+
   CLI::App* predict = app.add_subcommand(
       "predict", "predict responses with uncertainty from a campaign's surrogates");
   predict->add_option("dir", args.report_dir, "output directory of a campaign")->required();
@@ -578,6 +592,10 @@ int run(int argc, char** argv) {
     if (*validate) return validate_command(args);
     if (*report) return write_report_logged(args.report_dir);
     if (*predict) return predict_command(args);
+    if (*compare) {
+      return compare_command(args.compared[0], args.compared[1],
+                             args.output.empty() ? kDefaultComparisonPage : args.output);
+    }
     if (*reference) return reference_command(args);
     if (*merge) return merge_command(args);
     if (*slurm) return slurm_command(args);
