@@ -57,6 +57,7 @@ add_executable(dmls_tests
   reports/test_vtk_polydata.cpp
   reports/test_answer.cpp
   reports/test_display_tables.cpp
+  reports/test_compare_report.cpp
   cli/test_command_line.cpp
   simulation/test_mechanics_progress.cpp
 )
