@@ -427,6 +427,14 @@ ComparisonSection shared_points_section(const CampaignFiles& first, const Campai
     if (std::find(first.responses.begin(), first.responses.end(), name) == first.responses.end())
       only_one.push_back(name);
   }
+  // The objectives first: what the campaigns were run to find out.
+  for (const CampaignIntent* intent : {&second.intent, &first.intent}) {
+    const auto objective =
+        std::find_if(responses.begin(), responses.end(), [intent](const CommonResponse& r) {
+          return intent->objective && r.name == *intent->objective;
+        });
+    if (objective != responses.end()) std::rotate(responses.begin(), objective, objective + 1);
+  }
 
   ComparisonTable summary{
       "",

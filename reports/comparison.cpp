@@ -90,9 +90,12 @@ struct HtmlBlock {
 
 std::string comparison_text(const Comparison& comparison) {
   std::string out = comparison.title + "\n\n";
-  for (const auto& [term, meaning] : comparison.legend) out += term + ": " + meaning + "\n";
+  for (const auto& [term, meaning] : comparison.legend) {
+    out += wrapped(fmt::format("{}: {}", term, meaning), std::string(display_width(term) + 2, ' '));
+  }
   for (const ComparisonSection& section : comparison.sections) {
-    out += fmt::format("\n{}\n{}\n", section.title, std::string(display_width(section.title), '='));
+    out +=
+        fmt::format("\n\n{}\n{}\n", section.title, std::string(display_width(section.title), '='));
     for (const ComparisonBlock& block : section.blocks) std::visit(TextBlock{out}, block);
   }
   return out;

@@ -25,7 +25,7 @@ figcaption { font-size: 0.9em; color: #444; }
 .notice { background: #fff4d6; border-left: 4px solid #e0a800; padding: 0.4em 0.8em; }
 table.terms th { text-align: left; }
 table.terms td { text-align: left; }
-table.texts td { text-align: left; vertical-align: top; }
+table.texts th, table.texts td { text-align: left; vertical-align: top; }
 pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 0.85em; }
 )";
 
