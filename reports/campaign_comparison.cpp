@@ -200,7 +200,7 @@ std::pair<std::optional<ObjectiveValue>, std::optional<ObjectiveValue>> objectiv
   constexpr double kZ95 = 1.959964;
   ObjectiveValue prediction{
       name, unit, mean,
-      fmt::format("{} to {} (one run, 95 %)", rounded((mean - kZ95 * sd) * shown.scale, kDigits),
+      fmt::format("{} to {}", rounded((mean - kZ95 * sd) * shown.scale, kDigits),
                   rounded((mean + kZ95 * sd) * shown.scale, kDigits))};
   std::optional<ObjectiveValue> verified;
   const json verification = optimum.value("verification", json::object());
@@ -209,12 +209,11 @@ std::pair<std::optional<ObjectiveValue>, std::optional<ObjectiveValue>> objectiv
     const double simulated = c.at("simulated").is_null() ? NAN : c.at("simulated").get<double>();
     const int n = c.value("simulated_n", 1);
     const json half = c.value("simulated_interval_95", json());
-    verified =
-        ObjectiveValue{name, unit, simulated,
-                       n >= 2 && half.is_number()
-                           ? fmt::format("± {} (mean of {} beds, 95 %)",
-                                         rounded(half.get<double>() * shown.scale, kDigits), n)
-                           : "one run"};
+    verified = ObjectiveValue{
+        name, unit, simulated,
+        n >= 2 && half.is_number()
+            ? fmt::format("± {} ({} beds)", rounded(half.get<double>() * shown.scale, kDigits), n)
+            : "(one run)"};
   }
   return {prediction, verified};
 }
@@ -262,7 +261,7 @@ ComparisonSection optimum_section(const CampaignFiles& first, const CampaignFile
                                   malformed.what()));
   }
   ComparisonTable table{
-      "", {"", "A", "A interval", "B", "B interval", "B − A"}, {}, {ColumnAlignment::left}};
+      "", {"", "A", "A 95 %", "B", "B 95 %", "B − A"}, {}, {ColumnAlignment::left}};
   for (const std::string& key : factor_keys(first, second)) {
     const AnswerSetting* a = answer_a ? find_setting(*answer_a, key) : nullptr;
     const AnswerSetting* b = answer_b ? find_setting(*answer_b, key) : nullptr;
@@ -306,6 +305,9 @@ ComparisonSection optimum_section(const CampaignFiles& first, const CampaignFile
     }
   }
   section.blocks.push_back(table);
+  section.blocks.push_back(ComparisonParagraph{
+      "The 95 % intervals: of the optimum's location for a setting, of one run for the "
+      "prediction, of the mean over the replicate beds for the verification."});
 
   ComparisonStatements statements;
   const std::vector<AnswerStatement> sa =
