@@ -40,14 +40,15 @@ class CommandLine : public ::testing::Test {
 TEST_F(CommandLine, HelpListsEverySubcommand) {
   const Outcome help = run("--help");
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* word : {"simulate", "check", "validate", "report", "reference", "--threads",
-                           "--quiet", "--log-level", "--version", "CAMPAIGN.toml"}) {
+  for (const char* word : {"simulate", "check", "validate", "report", "compare", "reference",
+                           "--threads", "--quiet", "--log-level", "--version", "CAMPAIGN.toml"}) {
     EXPECT_NE(help.out.find(word), std::string::npos) << word;
   }
 }
 
 TEST_F(CommandLine, EverySubcommandHasHelp) {
-  for (const char* subcommand : {"simulate", "check", "validate", "report", "reference"}) {
+  for (const char* subcommand :
+       {"simulate", "check", "validate", "report", "compare", "reference"}) {
     const Outcome help = run(std::string(subcommand) + " --help");
     EXPECT_EQ(help.exit_code, 0) << subcommand;
     EXPECT_NE(help.out.find("Usage:"), std::string::npos) << subcommand;
