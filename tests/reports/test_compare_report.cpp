@@ -245,7 +245,9 @@ std::string cell(const ComparisonTable& t, std::size_t row, const std::string& c
 class CompareStores : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / "dmls_compare_stores";
+    // A folder per test: CTest runs the tests of this fixture side by side.
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = fs::temp_directory_path() / (std::string("dmls_compare_") + test->name());
     fs::remove_all(root_);
     // Point 1 differs by 100 K with a noise of 2 sqrt(5² + 5²) = 14 K: beyond the noise.
     // Point 2 differs by 5 K: within. B's point 2 is a setting A never ran; B's 4 is A's 3.
