@@ -5,9 +5,12 @@ add_library(dmls_reports STATIC
   base64.cpp
   analysis_files.cpp
   answer.cpp
+  campaign_comparison.cpp
   campaign_files.cpp
   campaign_plots.cpp
   campaign_report.cpp
+  compare_report.cpp
+  comparison.cpp
   csv_reader.cpp
   csv_table.cpp
   display_tables.cpp
@@ -15,16 +18,20 @@ add_library(dmls_reports STATIC
   gnuplot.cpp
   hdf5_file.cpp
   html_page.cpp
+  input_differences.cpp
   paraview_export.cpp
   plot.cpp
   plot_section.cpp
   report.cpp
   sha256.cpp
+  shared_points.cpp
+  simulation_comparison.cpp
   simulation_files.cpp
   simulation_plots.cpp
   simulation_report.cpp
   snapshot_reader.cpp
   text_file.cpp
+  text_table.cpp
   vtk_polydata.cpp
   zero_contour.cpp
 )

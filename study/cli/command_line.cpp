@@ -26,6 +26,7 @@
 #include "campaign/slurm_script.hpp"
 #include "campaign/store_merge.hpp"
 #include "campaign/threaded_executor.hpp"
+#include "cli/compare_command.hpp"
 #include "cli/report_command.hpp"
 #include "config/listing.hpp"
 #include "config/loader.hpp"
@@ -66,6 +67,7 @@ struct Arguments {
   std::string response;                  ///< `predict --response NAME`
   std::string points;                    ///< `--points 1-12`: a slice of the design
   std::vector<std::string> partials;     ///< `merge DIR [PARTIAL...]`
+  std::vector<std::string> compared;     ///< `compare DIR1 DIR2`
   int points_per_task = 4;               ///< `slurm --points-per-task`
   int rank_timeout = 60;                 ///< seconds a rank running a job may stay silent
   bool list_validations = false;
@@ -152,6 +154,17 @@ std::filesystem::path output_directory(const Arguments& args, const config::Conf
   return std::filesystem::path("out") / std::filesystem::path(args.input).stem();
 }
 
+/// The input as run, in the output directory: `dmls-study compare` compares two simulations'
+/// inputs from these copies, since the file named in summary.json may have changed since.
+void keep_input_copy(const std::string& input, const std::filesystem::path& directory) {
+  namespace fs = std::filesystem;
+  fs::create_directories(directory);
+  const fs::path copy = directory / "input.toml";
+  // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
+  if (fs::exists(copy) && fs::equivalent(input, copy)) return;
+  fs::copy_file(input, copy, fs::copy_options::overwrite_existing);
+}
+
 int simulate_command(const Arguments& args) {
   const auto config = load(args.input);
   if (!config) return kBadInput;
@@ -161,6 +174,7 @@ int simulate_command(const Arguments& args) {
       directory.string()));
   try {
     const auto progress = [](const std::string& line) { spdlog::info("{}", line); };
+    keep_input_copy(args.input, directory);
     const simulation::SimulationResult result =
         simulation::run_simulation(*config, directory, progress);
     for (const std::string& warning : result.warnings) spdlog::warn("{}", warning);
@@ -528,6 +542,18 @@ int run(int argc, char** argv) {
   report->add_option("dir", args.report_dir, "output directory of a campaign or simulation")
       ->required();
 
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "two campaigns or two simulations side by side: the inputs that differ, the optimum of "
+      "each, the responses at the points both ran (campaigns) or the headline numbers "
+      "(simulations); text on standard output and an HTML page");
+  compare->add_option("dirs", args.compared, "the two output directories, A then B (B - A)")
+      ->required()
+      ->expected(2);
+  compare->add_option("-o,--output", args.output,
+                      std::string("HTML page to write (default: ") + kDefaultComparisonPage +
+                          " in the current directory)");
+
   CLI::App* predict = app.add_subcommand(
       "predict", "predict responses with uncertainty from a campaign's surrogates");
   predict->add_option("dir", args.report_dir, "output directory of a campaign")->required();
@@ -566,6 +592,10 @@ int run(int argc, char** argv) {
     if (*validate) return validate_command(args);
     if (*report) return write_report_logged(args.report_dir);
     if (*predict) return predict_command(args);
+    if (*compare) {
+      return compare_command(args.compared[0], args.compared[1],
+                             args.output.empty() ? kDefaultComparisonPage : args.output);
+    }
     if (*reference) return reference_command(args);
     if (*merge) return merge_command(args);
     if (*slurm) return slurm_command(args);
