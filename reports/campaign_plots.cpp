@@ -317,13 +317,13 @@ bool meets_constraints(const CampaignFiles& files, std::size_t row,
   return true;
 }
 
-/// "x >= 50, y <= 3" of the constraints, for a caption.
+/// "build_rate ≥ 80 mm²/s, energy_density ≤ 30 J/mm³" of the constraints, for a caption, in
+/// each response's display unit (SI in stores that do not record the unit).
 std::string constraint_list(const std::vector<OptimumConstraint>& constraints) {
   std::string list;
   for (const OptimumConstraint& c : constraints) {
-    list +=
-        fmt::format("{}{} {} {:.4g}", list.empty() ? "" : ", ", c.name.substr(0, c.name.find(' ')),
-                    c.relation == "at_most" ? "≤" : "≥", c.limit);
+    list += fmt::format("{}{} {} {}", list.empty() ? "" : ", ", c.response,
+                        c.relation == "at_most" ? "≤" : "≥", quantity(c.limit, c.unit, 4));
   }
   return list;
 }
@@ -355,7 +355,7 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
       name, maximize ? "maximised" : "minimised",
       constraints.empty()
           ? std::string()
-          : fmt::format(" among the points that meet the constraints ({}, in SI units; "
+          : fmt::format(" among the points that meet the constraints ({}; "
                         "the column feasible of objective_history.csv says which do)",
                         constraint_list(constraints)),
       kKindLegend);

@@ -365,8 +365,8 @@ class Run {
 
   void report_point(const PointRecord& r) {
     if (r.ok) {
-      spdlog::log(options_.terminal ? spdlog::level::debug : spdlog::level::info,
-                  "{} done in {:.1f} s", describe(r.key()), r.wall_seconds);
+      spdlog::log(options_.terminal ? spdlog::level::debug : spdlog::level::info, "{} done in {}",
+                  describe(r.key()), duration_text(r.wall_seconds));
     } else {
       spdlog::warn("{} failed: {}", describe(r.key()), r.error);
     }
@@ -384,13 +384,12 @@ class Run {
       failed += records_.at(key).ok ? 0 : 1;
     }
     const double elapsed = seconds_since(start);
-    const std::string eta = seen == 0
-                                ? std::string("?")
-                                : fmt::format("{:.0f}", elapsed / static_cast<double>(seen) *
-                                                            static_cast<double>(expected - seen));
-    std::string line = fmt::format("{} {}/{} ({} failed)  elapsed {:.0f} s  ETA {} s",
-                                   replicates_ > 1 ? "runs" : "points", finished, outcome_.points,
-                                   failed, elapsed, eta);
+    const std::string eta = seen == 0 ? std::string("?")
+                                      : duration_text(elapsed / static_cast<double>(seen) *
+                                                      static_cast<double>(expected - seen));
+    std::string line =
+        fmt::format("{} {}/{} ({} failed)  elapsed {}  ETA {}", replicates_ > 1 ? "runs" : "points",
+                    finished, outcome_.points, failed, duration_text(elapsed), eta);
     constexpr std::size_t kShown = 4;  // more would not fit a terminal's line
     std::size_t shown = 0;
     for (const auto& [key, stage] : running_) {

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@
 #include "config/loader.hpp"
 #include "config/schema.hpp"
 #include "engine/dem_system.hpp"
+#include "reports/text_file.hpp"
 #include "simulation/plausibility.hpp"
 #include "simulation/process_config.hpp"
 #include "simulation/run_simulation.hpp"
@@ -155,15 +157,28 @@ std::filesystem::path output_directory(const Arguments& args, const config::Conf
 }
 
 /// The input as run, in the output directory: `dmls-study compare` compares two simulations'
-/// inputs from these copies, since the file named in summary.json may have changed since.
-void keep_input_copy(const std::string& input, const std::filesystem::path& directory) {
-  namespace fs = std::filesystem;
-  fs::create_directories(directory);
-  const fs::path copy = directory / "input.toml";
-  // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
-  if (fs::exists(copy) && fs::equivalent(input, copy)) return;
-  fs::copy_file(input, copy, fs::copy_options::overwrite_existing);
-}
+/// inputs from these copies, since the file named in summary.json may have changed since. The
+/// text is read when the run starts and written when it has finished, so a refused input writes
+/// nothing and an input edited during the run is not mistaken for the one that ran.
+class InputCopy {
+ public:
+  explicit InputCopy(const std::string& input) : input_(input) {
+    std::ifstream in(input, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    text_ = text.str();
+  }
+  void write_into(const std::filesystem::path& directory) const {
+    const std::filesystem::path copy = directory / "input.toml";
+    // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
+    if (std::filesystem::exists(copy) && std::filesystem::equivalent(input_, copy)) return;
+    reports::write_text_atomically(copy, text_);
+  }
+
+ private:
+  std::string input_;
+  std::string text_;
+};
 
 int simulate_command(const Arguments& args) {
   const auto config = load(args.input);
@@ -174,9 +189,10 @@ int simulate_command(const Arguments& args) {
       directory.string()));
   try {
     const auto progress = [](const std::string& line) { spdlog::info("{}", line); };
-    keep_input_copy(args.input, directory);
+    const InputCopy input(args.input);
     const simulation::SimulationResult result =
         simulation::run_simulation(*config, directory, progress);
+    input.write_into(directory);
     for (const std::string& warning : result.warnings) spdlog::warn("{}", warning);
     spdlog::info("wrote {} ({:.1f} s)", (directory / "summary.json").string(), result.wall_seconds);
     return write_report_logged(directory);
