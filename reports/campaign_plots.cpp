@@ -572,6 +572,10 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
   chosen.add_row({trade.at_optimum * st, optimum.objective_value * so});
 
   std::string limits, shading;
+  std::vector<OptimumConstraint> kept;
+  for (const OptimumConstraint& c : optimum.constraints) {
+    if (c.response != trade.response) kept.push_back(c);
+  }
   for (const OptimumConstraint& c : optimum.constraints) {
     if (c.response != trade.response) continue;
     const double at = c.limit * st;
@@ -605,6 +609,11 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
                      : " Grey: the side of that limit the campaign excludes; the front goes "
                        "past it to show what the limit costs.",
       kKindLegend);
+  if (!kept.empty()) {
+    plot.caption += fmt::format(
+        " The front keeps the campaign's other constraints ({}) and ends where they bind.",
+        constraint_list(kept));
+  }
   plot.width = 900;
   plot.height = 600;
   plot.data.push_back(plot_data("pareto.csv", table));
