@@ -24,6 +24,7 @@ add_library(dmls_optimizer STATIC
   pareto_front.cpp
   polynomial_basis.cpp
   polynomial_surface.cpp
+  prior.cpp
   robust_cholesky.cpp
   search_space.cpp
   sobol_indices.cpp

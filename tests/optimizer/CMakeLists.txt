@@ -12,6 +12,7 @@ target_sources(dmls_tests PRIVATE
   test_optimum_interval.cpp
   test_pareto_front.cpp
   test_polynomial.cpp
+  test_prior.cpp
   test_sobol.cpp
   test_stochastic_kriging.cpp
   test_surrogate_json.cpp
