@@ -14,6 +14,7 @@ add_library(dmls_optimizer STATIC
   kernel.cpp
   kriging.cpp
   kriging_fit.cpp
+  least_squares.cpp
   main_effects.cpp
   model_selection.cpp
   nlopt_support.cpp

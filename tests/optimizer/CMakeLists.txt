@@ -7,6 +7,7 @@ target_sources(dmls_tests PRIVATE
   test_ego.cpp
   test_expected_improvement.cpp
   test_kriging.cpp
+  test_least_squares.cpp
   test_noise_summary.cpp
   test_optimize.cpp
   test_optimum_interval.cpp
