@@ -1,6 +1,7 @@
 # Surrogates, validation, NLopt optimisation and sensitivity on tables of design points and
-# responses. Never depends on the engine or the study layer. Sobol' sequences come from design/
-# (dmls_design), random numbers and quantiles from GSL (private: no GSL type appears in a header).
+# responses, and the statistics of a model calibration (priors, weighted least squares, MCMC).
+# Never depends on the engine or the study layer. Sobol' sequences come from design/ (dmls_design),
+# random numbers and quantiles from GSL (private: no GSL type appears in a header).
 add_subdirectory(design)
 
 add_library(dmls_optimizer STATIC
@@ -16,6 +17,8 @@ add_library(dmls_optimizer STATIC
   kriging_fit.cpp
   least_squares.cpp
   main_effects.cpp
+  mcmc.cpp
+  mcmc_diagnostics.cpp
   model_selection.cpp
   nlopt_support.cpp
   noise_summary.cpp

@@ -8,6 +8,7 @@ target_sources(dmls_tests PRIVATE
   test_expected_improvement.cpp
   test_kriging.cpp
   test_least_squares.cpp
+  test_mcmc.cpp
   test_noise_summary.cpp
   test_optimize.cpp
   test_optimum_interval.cpp
