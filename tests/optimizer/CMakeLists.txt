@@ -1,8 +1,9 @@
-# Tests of optimizer/: surrogates, validation, optimisation, EGO and sensitivity, all against
-# known answers (analytic functions, hand-computed fits, brute-force refits).
+# Tests of optimizer/: surrogates, validation, optimisation, EGO, sensitivity and calibration, all
+# against known answers (analytic functions, hand-computed fits, brute-force refits, coverage).
 target_sources(dmls_tests PRIVATE
   test_anova.cpp
   test_ball_exclusion.cpp
+  test_calibration_coverage.cpp
   test_cross_validation.cpp
   test_ego.cpp
   test_expected_improvement.cpp
