@@ -1,6 +1,7 @@
 # Surrogates, validation, NLopt optimisation and sensitivity on tables of design points and
-# responses. Never depends on the engine or the study layer. Sobol' sequences come from design/
-# (dmls_design), random numbers and quantiles from GSL (private: no GSL type appears in a header).
+# responses, and the statistics of a model calibration (priors, weighted least squares, MCMC).
+# Never depends on the engine or the study layer. Sobol' sequences come from design/ (dmls_design),
+# random numbers and quantiles from GSL (private: no GSL type appears in a header).
 add_subdirectory(design)
 
 add_library(dmls_optimizer STATIC
@@ -14,7 +15,10 @@ add_library(dmls_optimizer STATIC
   kernel.cpp
   kriging.cpp
   kriging_fit.cpp
+  least_squares.cpp
   main_effects.cpp
+  mcmc.cpp
+  mcmc_diagnostics.cpp
   model_selection.cpp
   nlopt_support.cpp
   noise_summary.cpp
@@ -24,6 +28,7 @@ add_library(dmls_optimizer STATIC
   pareto_front.cpp
   polynomial_basis.cpp
   polynomial_surface.cpp
+  prior.cpp
   robust_cholesky.cpp
   search_space.cpp
   sobol_indices.cpp
