@@ -5,6 +5,10 @@ add_library(dmls_study STATIC
   campaign/analysis_settings.cpp
   campaign/better_point.cpp
   campaign/campaign_analysis.cpp
+  calibration/calibration_model.cpp
+  calibration/calibration_plan.cpp
+  calibration/calibration_run.cpp
+  calibration/calibration_settings.cpp
   campaign/campaign_front.cpp
   campaign/campaign_optimum.cpp
   campaign/campaign_jobs.cpp
@@ -37,6 +41,7 @@ add_library(dmls_study STATIC
   config/loader.cpp
   config/material_presets.cpp
   config/name_list.cpp
+  config/assignments.cpp
   config/schema.cpp
   config/units.cpp
   config/value.cpp

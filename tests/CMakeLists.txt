@@ -65,6 +65,7 @@ add_executable(dmls_tests
 add_subdirectory(optimizer)
 add_subdirectory(design)
 add_subdirectory(campaign)
+add_subdirectory(calibration)
 target_link_libraries(dmls_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main hdf5::hdf5)
 target_include_directories(dmls_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The plot tests run gnuplot; the report tests also check the .vtp files with xmllint when found.

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "calibration/calibration_run.hpp"
+#include "calibration/calibration_settings.hpp"
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_runner.hpp"
 #include "campaign/design_checks.hpp"
@@ -326,6 +328,12 @@ int campaign_command(const Arguments& args) {
   if (validation::is_validation_file(args.input)) return validation_file_command(args.input);
   const auto config = load(args.input);
   if (!config) return kBadInput;
+  if (config->is_calibration()) {
+    std::cerr << fmt::format(
+        "{}: error: a calibration file; run it with `dmls-study calibrate {}`\n", args.input,
+        args.input);
+    return kBadInput;
+  }
   if (!config->is_campaign()) {
     std::cerr << fmt::format(
         "{}: error: not a campaign (no [campaign] section); run one "
@@ -352,6 +360,66 @@ int campaign_command(const Arguments& args) {
     return campaign_over_mpi(*config, options, args.rank_timeout);
   campaign::ThreadedExecutor executor(*config, options.threads);
   return run_and_report(*config, options, executor);
+}
+
+/// `dmls-study calibrate FILE`: the calibration's two campaigns, their reports, the fit and the
+/// answer (study/calibration/calibration_run.hpp).
+int calibrate_command(const Arguments& args) {
+  const auto config = load(args.input);
+  if (!config) return kBadInput;
+  if (!config->is_calibration()) {
+    std::cerr << fmt::format(
+        "{}: error: not a calibration file (no [[calibration.parameter]] or "
+        "[[calibration.observation]]; docs/calibration.md)\n",
+        args.input);
+    return kBadInput;
+  }
+  const calibration::CalibrationSettings settings = calibration::read_calibration_settings(
+      *config, std::filesystem::path(args.input).stem().string());
+  calibration::CalibrationOptions options;
+  options.directory =
+      args.output.empty() ? std::filesystem::path("out") / settings.name
+                          : std::filesystem::path(args.output);
+  options.threads = args.global.threads > 0 ? args.global.threads : omp_get_num_procs();
+  options.restart = args.restart;
+  options.dry_run = args.dry_run;
+  options.terminal = isatty(fileno(stderr)) != 0 && !args.global.quiet;
+  options.accepted = [directory = options.directory] {
+    log_to_file(directory);
+    campaign::catch_stop_signals();
+  };
+  options.campaign_done = [](const std::filesystem::path& store) { write_report_logged(store); };
+  std::ifstream in(args.input, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    const calibration::CalibrationOutcome outcome =
+        calibration::run_calibration(*config, text.str(), settings, options);
+    if (args.dry_run) return kSuccess;
+    spdlog::info("wrote {}", (options.directory / "calibration.json").string());
+    std::cout << fmt::format("The calibration ({}):\n",
+                             (options.directory / "calibration.json").string());
+    for (const std::string& line : outcome.answer) {
+      std::cout << "  " << line << '\n';
+      spdlog::debug("answer: {}", line);
+    }
+    if (const int signal = campaign::stop_signal()) return 128 + signal;
+    return outcome.failed > 0 ? kRunFailed : kSuccess;
+  } catch (const config::InputError& rejected) {
+    for (const config::Diagnostic& problem : rejected.diagnostics()) {
+      std::cerr << problem.format() << '\n';
+    }
+    return kBadInput;
+  } catch (const campaign::Interrupted& stop) {
+    spdlog::warn("{}", stop.what());
+    return stop.exit_code();
+  } catch (const campaign::StoreMismatch& mismatch) {
+    spdlog::error("{}", mismatch.what());
+    return kBadInput;
+  } catch (const std::runtime_error& failure) {
+    spdlog::error("{}", failure.what());
+    return kRunFailed;
+  }
 }
 
 int merge_command(const Arguments& args) {
@@ -554,6 +622,15 @@ int run(int argc, char** argv) {
   validate->add_flag("--list", args.list_validations, "list the cases");
   validate->add_flag("--full", args.full_validation, "run at full size");
 
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate",
+      "fit model parameters to measurements: a design over the parameters at every setting "
+      "measured, surrogates, least squares, the posterior, and a verification run "
+      "(docs/calibration.md)");
+  calibrate->add_option("file", args.input, "calibration file")->required();
+  calibrate->add_option("-o,--output", args.output,
+                        "output directory (default: out/<calibration name>)");
+
   CLI::App* report = app.add_subcommand("report", "rebuild the report of an output directory");
   report->add_option("dir", args.report_dir, "output directory of a campaign or simulation")
       ->required();
@@ -604,6 +681,7 @@ int run(int argc, char** argv) {
 
   try {
     if (*simulate) return simulate_command(args);
+    if (*calibrate) return calibrate_command(args);
     if (*check) return check_command(args);
     if (*validate) return validate_command(args);
     if (*report) return write_report_logged(args.report_dir);

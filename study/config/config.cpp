@@ -88,6 +88,10 @@ bool Config::is_campaign() const {
   return find("campaign.seed") != nullptr;
 }
 
+bool Config::is_calibration() const {
+  return find("calibration.samples") != nullptr;
+}
+
 void Config::set(std::string_view name, double value, Origin origin) {
   const auto it = std::find_if(settings_.begin(), settings_.end(),
                                [&](const Setting& setting) { return setting.name == name; });

@@ -62,6 +62,8 @@ class Config {
   std::size_t entries(std::string_view array) const;
   /// True when the file has campaign sections.
   bool is_campaign() const;
+  /// True when the file has calibration sections (`dmls-study calibrate`).
+  bool is_calibration() const;
 
   /// Overrides a numeric key (a design point's factor value). Throws InputError when the key is
   /// not numeric or the value is outside the key's range.

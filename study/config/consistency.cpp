@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "config/assignments.hpp"
 #include "config/material_presets.hpp"
 #include "config/name_list.hpp"
 #include "optimizer/nlopt_support.hpp"
@@ -489,6 +490,129 @@ class Rules {
     algorithm("optimize.local_algorithm");
   }
 
+  /// A calibration file: the simulation input plus [calibration]; calibrate makes the design
+  /// itself, so the file holds no campaign section.
+  void calibration() {
+    for (const Setting& s : config_.settings()) {
+      const Section* section = input_schema().find_section(s.spec->section());
+      if (s.origin == Origin::file && section != nullptr && section->campaign_only) {
+        fail(s.name, "",
+             "a calibration file holds no campaign sections ([campaign], [design], "
+             "[surrogate], [optimize], [report]): `dmls-study calibrate` makes its own design "
+             "over the parameters; calibration.samples and calibration.replicates size it");
+        return;
+      }
+    }
+    std::set<std::string> parameters;
+    for (std::size_t i = 1; i <= config_.entries("calibration.parameter"); ++i) {
+      const auto key = [&](const char* leaf) {
+        return entry_key("calibration.parameter", i, leaf);
+      };
+      if (!config_.has_value(key("key"))) continue;
+      const std::string& name = config_.text(key("key"));
+      if (!parameters.insert(name).second) {
+        fail(key("key"), "", fmt::format("'{}' is already a parameter", name));
+      }
+      require_below(key("min"), key("max"));
+      prior(i);
+    }
+    if (parameters.empty()) {
+      fail("calibration.samples", "",
+           "a calibration needs at least one [[calibration.parameter]] to fit");
+    }
+    std::size_t usable = 0, fitted = 0;
+    for (std::size_t i = 1; i <= config_.entries("calibration.observation"); ++i) {
+      if (!observation(i, parameters)) continue;
+      ++usable;
+      if (!config_.flag(entry_key("calibration.observation", i, "held_out"))) ++fitted;
+    }
+    if (usable > 0 && fitted == 0) {
+      fail(entry_key("calibration.observation", 1, "held_out"), "",
+           "every observation is held out: nothing is left to fit the parameters to");
+    } else if (config_.entries("calibration.observation") == 0) {
+      fail("calibration.samples", "",
+           "a calibration needs at least one [[calibration.observation]] to fit to");
+    }
+  }
+
+  /// A normal prior needs its mean and sd, a log-normal one its median and log sd (and positive
+  /// bounds); a key of another prior's is an error.
+  void prior(std::size_t i) {
+    const auto key = [&](const char* leaf) { return entry_key("calibration.parameter", i, leaf); };
+    const std::string& kind = config_.text(key("prior"));
+    const std::vector<std::pair<std::string, std::vector<const char*>>> needs = {
+        {"normal", {"prior_mean", "prior_sd"}}, {"lognormal", {"prior_median", "prior_log_sd"}}};
+    for (const auto& [word, leaves] : needs) {
+      for (const char* leaf : leaves) {
+        if (kind == word && !config_.has_value(key(leaf))) {
+          fail(key("prior"), "", fmt::format("a {} prior needs {} to be set", word, key(leaf)));
+        } else if (kind != word && config_.has_value(key(leaf))) {
+          fail(key(leaf), "",
+               fmt::format("{} belongs to a {} prior; this one is {}", leaf, word, kind));
+        }
+      }
+    }
+    if (kind == "normal" && config_.has_value(key("prior_sd")) &&
+        !(config_.real(key("prior_sd")) > 0.0)) {
+      fail(key("prior_sd"), "", "the prior's standard deviation must be positive");
+    }
+    if (kind == "lognormal" && config_.has_value(key("min")) && !(config_.real(key("min")) > 0.0)) {
+      fail(key("min"), key("prior"), "a log-normal prior needs a positive lower bound");
+    }
+  }
+
+  /// One observation: a value with its uncertainty, or a ratio to another setting; its settings
+  /// parse and name no parameter. Returns whether it is usable.
+  bool observation(std::size_t i, const std::set<std::string>& parameters) {
+    const auto key = [&](const char* leaf) {
+      return entry_key("calibration.observation", i, leaf);
+    };
+    bool usable = true;
+    for (const char* setting : {"at", "relative_to"}) {
+      if (!config_.has_value(key(setting))) continue;
+      try {
+        for (const Assignment& a : parse_assignments(config_.text(key(setting)), input_schema())) {
+          if (parameters.count(a.key)) {
+            fail(key(setting), "",
+                 fmt::format("{} is a parameter being fitted; a setting cannot fix it", a.key));
+            usable = false;
+          }
+        }
+      } catch (const std::invalid_argument& problem) {
+        fail(key(setting), "", problem.what());
+        usable = false;
+      }
+    }
+    const bool ratio = config_.has_value(key("relative_to"));
+    const std::vector<std::string> own =
+        ratio ? std::vector<std::string>{key("ratio"), key("ratio_uncertainty")}
+              : std::vector<std::string>{key("value"), key("uncertainty")};
+    const std::vector<std::string> other =
+        ratio ? std::vector<std::string>{key("value"), key("uncertainty")}
+              : std::vector<std::string>{key("ratio"), key("ratio_uncertainty")};
+    for (const std::string& k : own) {
+      if (!config_.has_value(k)) {
+        fail(key("response"), "",
+             fmt::format("{} needs {}", ratio ? "a ratio (relative_to)" : "an observed value", k));
+        usable = false;
+      }
+    }
+    for (const std::string& k : other) {
+      if (config_.has_value(k)) {
+        fail(k, "",
+             ratio ? "a ratio row (relative_to) gives ratio and ratio_uncertainty, not a value"
+                   : "ratio and ratio_uncertainty need relative_to, the reference setting");
+        usable = false;
+      }
+    }
+    if (!ratio && config_.has_value(key("uncertainty")) &&
+        !(config_.real(key("uncertainty")) > 0.0)) {
+      fail(key("uncertainty"), "", "the standard uncertainty must be positive");
+      usable = false;
+    }
+    return usable;
+  }
+
   std::vector<Diagnostic> run() {
     require_below("material.solidus", "material.liquidus");
     require_below("material.liquidus", "material.boiling_point");
@@ -501,6 +625,7 @@ class Rules {
     temperature_tables();
     stages();
     heat_paths();
+    if (config_.is_calibration()) calibration();
     if (config_.is_campaign()) {
       design();
       optimize();

@@ -56,6 +56,20 @@ std::vector<Section> sections() {
        "exactly; other responses from their surrogates.",
        true, "", true},
       {"report", "The report written at the end of a campaign.", false, "", true},
+      {"calibration",
+       "Fitting model parameters nobody measured to measurements (`dmls-study calibrate FILE`): "
+       "the simulation input above, the parameters to fit and the observations to fit them to "
+       "(docs/calibration.md).",
+       false, "", false, true},
+      {"calibration.parameter",
+       "A parameter to fit (`[[calibration.parameter]]`, one table per parameter): any numeric "
+       "key by its dotted name, with bounds and an optional prior in that key's unit.",
+       true, "", false, true},
+      {"calibration.observation",
+       "A measurement (`[[calibration.observation]]`, one table per row): the process setting it "
+       "was measured at, the response, the value with its standard uncertainty, or the ratio of "
+       "the response at two settings.",
+       true, "", false, true},
   };
 }
 
@@ -689,6 +703,115 @@ std::vector<KeySpec> campaign_keys() {
           .unit_of_key_in("response")
           .optional()
           .doc("upper limit, in the response's unit"),
+      key("calibration.name")
+          .text()
+          .optional()
+          .doc("name of the calibration; unset: the file name without extension"),
+      key("calibration.samples")
+          .integer()
+          .range(3, kMaximumDesignPoints)
+          .fallback(std::int64_t{12})
+          .doc("simulations per process setting: a Latin hypercube over the parameters, the same "
+               "at every setting"),
+      key("calibration.replicates")
+          .integer()
+          .range(1, 1000)
+          .fallback(std::int64_t{1})
+          .doc("beds poured, each with its own seed; every simulation runs on each, and the "
+               "surrogates see the bed-to-bed noise"),
+      key("calibration.seed")
+          .integer()
+          .non_negative()
+          .fallback(std::int64_t{1})
+          .doc("seed of the design, the beds, the least-squares starts and the posterior's chains"),
+      key("calibration.chains")
+          .integer()
+          .range(1, 64)
+          .fallback(std::int64_t{4})
+          .doc("Markov chains of the posterior, started apart from each other"),
+      key("calibration.posterior_samples")
+          .integer()
+          .range(100, 1e7)
+          .fallback(std::int64_t{5000})
+          .doc("draws kept per chain after its burn-in (as many again)"),
+      key("calibration.verify")
+          .flag()
+          .fallback(true)
+          .doc("simulate every setting at the fitted parameters and compare with each row"),
+      key("calibration.parameter.key")
+          .key_name()
+          .required()
+          .doc("dotted name of the numeric input key to fit"),
+      key("calibration.parameter.min")
+          .unit_of_key_in("key")
+          .required()
+          .doc("lower bound, in the key's unit"),
+      key("calibration.parameter.max")
+          .unit_of_key_in("key")
+          .required()
+          .doc("upper bound, in the key's unit"),
+      key("calibration.parameter.prior")
+          .choice({"uniform", "normal", "lognormal"})
+          .fallback(std::string("uniform"))
+          .doc("prior of the parameter within its bounds"),
+      key("calibration.parameter.prior_mean")
+          .unit_of_key_in("key")
+          .optional()
+          .doc("mean of a normal prior, in the key's unit"),
+      key("calibration.parameter.prior_sd")
+          .unit_of_key_in("key")
+          .optional()
+          .doc("standard deviation of a normal prior, in the key's unit"),
+      key("calibration.parameter.prior_median")
+          .unit_of_key_in("key")
+          .optional()
+          .doc("median of a log-normal prior, in the key's unit"),
+      key("calibration.parameter.prior_log_sd")
+          .quantity("1")
+          .positive()
+          .optional()
+          .doc("standard deviation of the logarithm under a log-normal prior"),
+      key("calibration.observation.response")
+          .choice(response_names())
+          .required()
+          .doc("the response measured"),
+      key("calibration.observation.at")
+          .text()
+          .required()
+          .doc("the process setting, as comma-separated assignments of numeric keys: "
+               "\"laser.power = 300 W, laser.speed = 800 mm/s\""),
+      key("calibration.observation.value")
+          .unit_of_key_in("response")
+          .optional()
+          .doc("the measured value, in the response's unit"),
+      key("calibration.observation.uncertainty")
+          .unit_of_key_in("response")
+          .optional()
+          .doc("its standard uncertainty, in the response's unit"),
+      key("calibration.observation.relative_to")
+          .text()
+          .optional()
+          .doc("for a ratio: the assignments that turn `at` into the reference setting "
+               "(\"laser.speed = 800 mm/s\"); the row is then the response at `at` over the "
+               "response there"),
+      key("calibration.observation.ratio")
+          .quantity("1")
+          .positive()
+          .optional()
+          .doc("the measured ratio (with relative_to)"),
+      key("calibration.observation.ratio_uncertainty")
+          .quantity("1")
+          .positive()
+          .optional()
+          .doc("its standard uncertainty (with relative_to)"),
+      key("calibration.observation.held_out")
+          .flag()
+          .fallback(false)
+          .doc("leave the row out of the fit, to see how well the fitted model predicts it"),
+      key("calibration.observation.source")
+          .text()
+          .optional()
+          .doc("where the value comes from (a paper's figure, a thermocouple log)"),
       key("report.html").flag().fallback(true).doc("write report.html"),
       key("report.plots").flag().fallback(true).doc("draw the plots (needs gnuplot)"),
       key("report.paraview")

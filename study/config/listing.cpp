@@ -121,7 +121,10 @@ std::string input_reference_markdown(const Schema& schema) {
       "Ranges are in SI units: `(0, inf)` excludes 0, `[0, 1]` includes both ends.\n";
   for (const Section& section : schema.sections()) {
     text += fmt::format("\n## {}{}\n\n{}\n\n", section_heading(section),
-                        section.campaign_only ? " (campaign files)" : "", section.description);
+                        section.campaign_only      ? " (campaign files)"
+                        : section.calibration_only ? " (calibration files)"
+                                                   : "",
+                        section.description);
     text += "| key | kind | unit | default | range | description |\n";
     text += "|---|---|---|---|---|---|\n";
     for (const KeySpec* spec : schema.keys_of(section.name)) {

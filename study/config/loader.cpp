@@ -86,6 +86,9 @@ class Resolver {
     is_campaign_ =
         std::any_of(schema_.sections().begin(), schema_.sections().end(),
                     [&](const Section& s) { return s.campaign_only && seen_.count(s.name); });
+    is_calibration_ =
+        std::any_of(schema_.sections().begin(), schema_.sections().end(),
+                    [&](const Section& s) { return s.calibration_only && seen_.count(s.name); });
     fill_missing();
     sort_in_schema_order();
     if (diagnostics_.empty()) {
@@ -385,12 +388,14 @@ class Resolver {
     const KeySpec* target = schema_.find_key(*name);
     const bool usable = target != nullptr && target->is_numeric() &&
                         !schema_.find_section(target->section())->is_table_array &&
-                        !schema_.find_section(target->section())->campaign_only;
+                        !schema_.find_section(target->section())->campaign_only &&
+                        !schema_.find_section(target->section())->calibration_only;
     if (usable) return Value(*name);
     std::vector<std::string> numeric;
     for (const KeySpec& key : schema_.keys()) {
       const Section* section = schema_.find_section(key.section());
-      if (key.is_numeric() && !section->is_table_array && !section->campaign_only) {
+      if (key.is_numeric() && !section->is_table_array && !section->campaign_only &&
+          !section->calibration_only) {
         numeric.push_back(key.name);
       }
     }
@@ -412,6 +417,7 @@ class Resolver {
     const MaterialPreset* preset = find_material_preset(preset_name);
     for (const Section& section : schema_.sections()) {
       if (section.campaign_only && !is_campaign_) continue;
+      if (section.calibration_only && !is_calibration_) continue;
       if (section.is_table_array) {
         fill_table_array(section);
         continue;
@@ -555,6 +561,7 @@ class Resolver {
   std::map<std::string, std::size_t> table_array_sizes_;
   std::map<std::string, std::string> entry_variants_;
   bool is_campaign_ = false;
+  bool is_calibration_ = false;
 };
 
 }  // namespace

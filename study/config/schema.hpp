@@ -83,6 +83,8 @@ struct Section {
   bool is_table_array = false;
   std::string discriminator;   ///< key of an entry that selects its kind ("type"), if any
   bool campaign_only = false;  ///< belongs to a campaign file, ignored by `simulate`
+  /// Belongs to a calibration file (`dmls-study calibrate`), ignored by `simulate`.
+  bool calibration_only = false;
 };
 
 class Schema {
