@@ -6,6 +6,7 @@ add_library(dmls_reports STATIC
   analysis_files.cpp
   answer.cpp
   campaign_comparison.cpp
+  calibration_report.cpp
   campaign_files.cpp
   campaign_plots.cpp
   campaign_report.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/calibration_report.hpp"
 #include "reports/campaign_report.hpp"
 #include "reports/simulation_report.hpp"
 
@@ -14,11 +15,15 @@ ReportOutcome write_report(const std::filesystem::path& directory, const ReportO
   if (std::filesystem::exists(directory / "manifest.json")) {
     return write_campaign_report(directory, options);
   }
+  if (std::filesystem::exists(directory / "calibration.json")) {
+    return write_calibration_report(directory, options);
+  }
   if (std::filesystem::exists(directory / "summary.json")) {
     return write_simulation_report(directory, options);
   }
   throw ReportError(fmt::format(
-      "{}: neither a campaign store (manifest.json) nor a simulation's output (summary.json)",
+      "{}: neither a campaign store (manifest.json), a calibration (calibration.json) nor a "
+      "simulation's output (summary.json)",
       directory.string()));
 }
 

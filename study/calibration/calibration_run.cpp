@@ -34,6 +34,8 @@ using nlohmann::json;
 constexpr double kZ95 = 1.959964;
 /// Posterior draws pushed through the surrogates for the rows' predictive intervals.
 constexpr int kPredictiveDraws = 1000;
+/// How far from the best fit towards a point spread over the box each chain starts.
+constexpr double kStartSpread = 0.2;
 /// A row whose verification lies within this many of its uncertainties of the measurement is
 /// reproduced.
 constexpr double kReproduced = 2.0;
@@ -85,8 +87,10 @@ std::map<std::string, std::shared_ptr<const optimizer::Surrogate>> read_surrogat
   return models;
 }
 
-/// Chains' starts spread over the box (a Latin hypercube of the chains), each moved halfway to
-/// the best fit so that every one has a finite posterior density.
+/// Chains' starts: a Latin hypercube of the chains over the box, drawn a fifth of the way from
+/// the best fit towards it — apart from each other and from the mode, as the diagnostics need
+/// (Gelman et al., BDA3, sec. 11.4), but not out where the surrogates' likelihood is flat and a
+/// chain can wander for its whole burn-in.
 std::vector<Eigen::VectorXd> chain_starts(const CalibrationSettings& settings,
                                           const Eigen::VectorXd& best,
                                           const CalibrationModel& model) {
@@ -99,7 +103,7 @@ std::vector<Eigen::VectorXd> chain_starts(const CalibrationSettings& settings,
       const optimizer::Prior& p = settings.parameters[static_cast<std::size_t>(j)].prior;
       const double u = (c + std::uniform_real_distribution<double>(0.0, 1.0)(random)) /
                        static_cast<double>(settings.chains);
-      start(j) = p.lower + u * (p.upper - p.lower);
+      start(j) = best(j) + kStartSpread * (p.lower + u * (p.upper - p.lower) - best(j));
     }
     for (int halving = 0; halving < 30 && !std::isfinite(model.log_posterior(start)); ++halving) {
       start = 0.5 * (start + best);
@@ -334,7 +338,6 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
     table.add_row(std::move(cells));
   }
   table.write(options.directory / "posterior.csv");
-  reports::write_text_atomically(options.directory / "calibration.json", record.dump(1) + "\n");
 
   // The answer in words.
   std::vector<std::string>& lines = outcome.answer;
@@ -402,6 +405,9 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
     lines.push_back(
         fmt::format("warning: a chain accepted only {:.0f} % of its moves", 100 * acceptance_low));
   }
+  outcome.record["answer"] = lines;
+  reports::write_text_atomically(options.directory / "calibration.json",
+                                 outcome.record.dump(1) + "\n");
   return outcome;
 }
 

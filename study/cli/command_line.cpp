@@ -377,9 +377,8 @@ int calibrate_command(const Arguments& args) {
   const calibration::CalibrationSettings settings = calibration::read_calibration_settings(
       *config, std::filesystem::path(args.input).stem().string());
   calibration::CalibrationOptions options;
-  options.directory =
-      args.output.empty() ? std::filesystem::path("out") / settings.name
-                          : std::filesystem::path(args.output);
+  options.directory = args.output.empty() ? std::filesystem::path("out") / settings.name
+                                          : std::filesystem::path(args.output);
   options.threads = args.global.threads > 0 ? args.global.threads : omp_get_num_procs();
   options.restart = args.restart;
   options.dry_run = args.dry_run;
@@ -397,6 +396,7 @@ int calibrate_command(const Arguments& args) {
         calibration::run_calibration(*config, text.str(), settings, options);
     if (args.dry_run) return kSuccess;
     spdlog::info("wrote {}", (options.directory / "calibration.json").string());
+    const int report = write_report_logged(options.directory);
     std::cout << fmt::format("The calibration ({}):\n",
                              (options.directory / "calibration.json").string());
     for (const std::string& line : outcome.answer) {
@@ -404,7 +404,7 @@ int calibrate_command(const Arguments& args) {
       spdlog::debug("answer: {}", line);
     }
     if (const int signal = campaign::stop_signal()) return 128 + signal;
-    return outcome.failed > 0 ? kRunFailed : kSuccess;
+    return outcome.failed > 0 ? kRunFailed : report;
   } catch (const config::InputError& rejected) {
     for (const config::Diagnostic& problem : rejected.diagnostics()) {
       std::cerr << problem.format() << '\n';

@@ -153,6 +153,13 @@ TEST_F(Calibration, RecoversTheAbsorptivityTheProgramUsedAndPredictsAHeldOutRow)
   EXPECT_NE(run.out.find("fitted laser.absorptivity = 0.5"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("verification: 3 of 3 rows reproduced"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(out() / "design" / "report.html"));
+  // The calibration's own report: the answer, the tables and the parity and posterior plots.
+  const std::string html = slurp(out() / "report.html");
+  EXPECT_NE(html.find("Calibration report"), std::string::npos);
+  EXPECT_NE(html.find("fitted laser.absorptivity = 0.5"), std::string::npos);
+  for (const char* plot : {"parity", "posterior_marginals"}) {
+    EXPECT_TRUE(fs::exists(out() / "plots" / (std::string(plot) + ".png"))) << plot;
+  }
 }
 
 TEST_F(Calibration, MistakesAreRefusedAtTheirLineBeforeAnythingIsWritten) {
