@@ -10,6 +10,7 @@
 #include "design/design_rng.hpp"
 #include "design/latin_hypercube.hpp"
 #include "design/sobol_design.hpp"
+#include "optimizer/correlation.hpp"
 #include "optimizer/nlopt_support.hpp"
 
 namespace dmls::optimizer {
@@ -166,17 +167,6 @@ Eigen::MatrixXd cube_jacobian(CubeResiduals& cube, const Eigen::VectorXd& u,
   return jacobian;
 }
 
-Eigen::MatrixXd correlation_of(const Eigen::MatrixXd& covariance, const Eigen::VectorXd& sd) {
-  Eigen::MatrixXd correlation = Eigen::MatrixXd::Identity(covariance.rows(), covariance.cols());
-  for (Eigen::Index i = 0; i < covariance.rows(); ++i) {
-    for (Eigen::Index j = 0; j < covariance.cols(); ++j) {
-      if (i != j && sd(i) > 0.0 && sd(j) > 0.0)
-        correlation(i, j) = covariance(i, j) / (sd(i) * sd(j));
-    }
-  }
-  return correlation;
-}
-
 /// Rank, covariance (pseudo-inverse of JᵀJ) and unidentified directions from the SVD of the
 /// unit-cube Jacobian, which is free of the parameters' units: a rank decided on J itself would
 /// call a parameter of 3e-5 m unidentifiable next to one of 1700 K.
@@ -198,7 +188,7 @@ void linearise(const Eigen::MatrixXd& cube_jacobian, const Eigen::VectorXd& widt
   fit.unidentified_directions = v.rightCols(parameters - fit.rank);
   fit.covariance = width.asDiagonal() * cube_covariance * width.asDiagonal();
   fit.sd = fit.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  fit.correlation = correlation_of(fit.covariance, fit.sd);
+  fit.correlation = correlation_of(fit.covariance);
   if (fit.dof > 0) {
     fit.scaled_covariance = fit.covariance * (fit.chi2 / fit.dof);
     fit.scaled_sd = fit.scaled_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();

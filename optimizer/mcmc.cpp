@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "optimizer/correlation.hpp"
 #include "optimizer/mcmc_diagnostics.hpp"
 
 namespace dmls::optimizer {
@@ -215,18 +216,6 @@ Chain run_chain(const LogDensity& log_density, const Eigen::VectorXd& start, dou
   result.acceptance = static_cast<double>(accepted) /
                       (static_cast<double>(options.samples) * static_cast<double>(options.thin));
   return result;
-}
-
-Eigen::MatrixXd correlation_of(const Eigen::MatrixXd& covariance) {
-  const Eigen::VectorXd sd = covariance.diagonal().cwiseSqrt();
-  Eigen::MatrixXd correlation = Eigen::MatrixXd::Identity(covariance.rows(), covariance.cols());
-  for (Eigen::Index i = 0; i < covariance.rows(); ++i) {
-    for (Eigen::Index j = 0; j < covariance.cols(); ++j) {
-      if (i != j && sd(i) > 0.0 && sd(j) > 0.0)
-        correlation(i, j) = covariance(i, j) / (sd(i) * sd(j));
-    }
-  }
-  return correlation;
 }
 
 /// Mean, covariance, correlation and the per-parameter diagnostics of the combined draws.

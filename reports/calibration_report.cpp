@@ -1,7 +1,6 @@
 #include "calibration_report.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -118,8 +117,10 @@ Plot marginals_plot(const Draws& d) {
   const std::size_t k = d.keys.size();
   plot.width = std::max(500, 380 * static_cast<int>(k));
   plot.height = 380;
-  std::string commands =
-      fmt::format("  set grid\n  set style fill solid 0.6\n  set multiplot layout 1,{}\n", k);
+  std::string commands = fmt::format(
+      "  set grid\n  set style fill solid 0.6\n  set xtics rotate by -30\n"
+      "  set multiplot layout 1,{}\n",
+      k);
   for (std::size_t j = 0; j < k; ++j) {
     const auto [low, high] = std::minmax_element(d.columns[j].begin(), d.columns[j].end());
     const double width = (*high - *low) / kBins;
@@ -201,12 +202,15 @@ void add_tables(HtmlPage& page, const json& record) {
               "ESS", "R-hat"},
              rows);
   const json& fit = record.at("fit");
+  std::string starts;
+  for (const json& chi2 : fit.at("starts_chi2")) {
+    starts += fmt::format("{}{:.3g}", starts.empty() ? "" : ", ", chi2.get<double>());
+  }
   page.paragraph(fmt::format(
       "chi² {:.3g} on {} degree(s) of freedom; the Jacobian's rank {} of {} parameters; chi² "
-      "from each least-squares start: {}.",
+      "reached from each least-squares start: {}.",
       fit.at("chi2").get<double>(), fit.at("dof").get<int>(), fit.at("rank").get<int>(),
-      record.at("parameters").size(),
-      fmt::join(fit.at("starts_chi2").get<std::vector<double>>(), ", ")));
+      record.at("parameters").size(), starts));
   page.heading("Rows");
   rows.clear();
   for (const json& r : record.at("observations")) {

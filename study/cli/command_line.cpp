@@ -241,11 +241,37 @@ enum class StopSignals {
   at_once,          ///< under mpirun, which ends every rank itself: what is kept is said at once
 };
 
+/// Runs a campaign's or a calibration's `work` and turns what it throws into its message and exit
+/// code: an input refused at its lines, an interruption, a store of other inputs, a bad slice.
+template <typename Work>
+int with_run_failures_reported(Work&& work) {
+  try {
+    return work();
+  } catch (const config::InputError& rejected) {
+    for (const config::Diagnostic& problem : rejected.diagnostics()) {
+      std::cerr << problem.format() << '\n';
+    }
+    return kBadInput;
+  } catch (const campaign::Interrupted& stop) {
+    spdlog::warn("{}", stop.what());
+    return stop.exit_code();
+  } catch (const campaign::StoreMismatch& mismatch) {
+    spdlog::error("{}", mismatch.what());
+    return kBadInput;
+  } catch (const campaign::BadPointSlice& slice) {
+    spdlog::error("{}", slice.what());
+    return kBadInput;
+  } catch (const std::runtime_error& failure) {
+    spdlog::error("{}", failure.what());
+    return kRunFailed;
+  }
+}
+
 /// Runs the campaign on `executor` and reports the outcome as an exit code.
 int run_and_report(const config::Config& config, campaign::RunOptions options,
                    campaign::PointExecutor& executor,
                    StopSignals stop = StopSignals::at_a_safe_point) {
-  try {
+  return with_run_failures_reported([&]() -> int {
     options.accepted = [directory = options.directory, stop] {
       log_to_file(directory);
       if (stop == StopSignals::at_a_safe_point) {
@@ -271,24 +297,7 @@ int run_and_report(const config::Config& config, campaign::RunOptions options,
     // A stop signal during the analysis or the report came after every simulation was kept.
     if (const int signal = campaign::stop_signal()) return 128 + signal;
     return outcome.failed > 0 ? kRunFailed : report;
-  } catch (const config::InputError& rejected) {
-    for (const config::Diagnostic& problem : rejected.diagnostics()) {
-      std::cerr << problem.format() << '\n';
-    }
-    return kBadInput;
-  } catch (const campaign::Interrupted& stop) {
-    spdlog::warn("{}", stop.what());
-    return stop.exit_code();
-  } catch (const campaign::StoreMismatch& mismatch) {
-    spdlog::error("{}", mismatch.what());
-    return kBadInput;
-  } catch (const campaign::BadPointSlice& slice) {
-    spdlog::error("{}", slice.what());
-    return kBadInput;
-  } catch (const std::runtime_error& failure) {
-    spdlog::error("{}", failure.what());
-    return kRunFailed;
-  }
+  });
 }
 
 /// Under mpirun: rank 0 runs the campaign on the other ranks, which serve its jobs.
@@ -391,7 +400,7 @@ int calibrate_command(const Arguments& args) {
   std::ifstream in(args.input, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  try {
+  return with_run_failures_reported([&]() -> int {
     const calibration::CalibrationOutcome outcome =
         calibration::run_calibration(*config, text.str(), settings, options);
     if (args.dry_run) return kSuccess;
@@ -405,21 +414,7 @@ int calibrate_command(const Arguments& args) {
     }
     if (const int signal = campaign::stop_signal()) return 128 + signal;
     return outcome.failed > 0 ? kRunFailed : report;
-  } catch (const config::InputError& rejected) {
-    for (const config::Diagnostic& problem : rejected.diagnostics()) {
-      std::cerr << problem.format() << '\n';
-    }
-    return kBadInput;
-  } catch (const campaign::Interrupted& stop) {
-    spdlog::warn("{}", stop.what());
-    return stop.exit_code();
-  } catch (const campaign::StoreMismatch& mismatch) {
-    spdlog::error("{}", mismatch.what());
-    return kBadInput;
-  } catch (const std::runtime_error& failure) {
-    spdlog::error("{}", failure.what());
-    return kRunFailed;
-  }
+  });
 }
 
 int merge_command(const Arguments& args) {
