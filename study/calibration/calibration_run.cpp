@@ -76,13 +76,26 @@ Phase run_phase(const config::Config& campaign_config, const std::string& name,
   return phase;
 }
 
+/// The design's surrogate of every observed response. A response the design could not fit (one
+/// value at every simulation: the parameters do not move it) ends the calibration, saying why.
 std::map<std::string, std::shared_ptr<const optimizer::Surrogate>> read_surrogates(
-    const fs::path& store) {
+    const fs::path& store, const CalibrationSettings& settings) {
   std::ifstream in(store / "surrogate.json");
   const json record = json::parse(in);
   std::map<std::string, std::shared_ptr<const optimizer::Surrogate>> models;
   for (const json& r : record.at("responses")) {
     models[r.at("name")] = optimizer::surrogate_from_json(r.at("surrogate"));
+  }
+  for (const Observation& o : settings.observations) {
+    if (models.count(o.response)) continue;
+    std::string reason = "it has no surrogate";
+    for (const json& skipped : record.at("skipped")) {
+      if (skipped.at("name") == o.response) reason = skipped.at("reason");
+    }
+    throw std::runtime_error(fmt::format(
+        "{} observes {}, which the design's simulations could not fit ({}): no parameter in "
+        "range moves it, so it cannot calibrate them",
+        o.key(), o.response, reason));
   }
   return models;
 }
@@ -182,7 +195,7 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
   outcome.failed += designed.outcome.failed;
   if (options.dry_run) return outcome;
 
-  const CalibrationModel model(settings, plan, read_surrogates(designed.store));
+  const CalibrationModel model(settings, plan, read_surrogates(designed.store, settings));
   const Eigen::Index k = static_cast<Eigen::Index>(settings.parameters.size());
   Eigen::VectorXd lower(k), upper(k);
   for (Eigen::Index j = 0; j < k; ++j) {

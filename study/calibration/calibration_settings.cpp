@@ -4,9 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <stdexcept>
 
 #include "campaign/responses.hpp"
+#include "config/input_file.hpp"
 #include "config/schema.hpp"
+#include "config/units.hpp"
+#include "reports/csv_reader.hpp"
 
 namespace dmls::calibration {
 
@@ -79,7 +86,98 @@ Observation observation(const config::Config& c, std::size_t i) {
   }
   o.held_out = c.flag(key("held_out"));
   o.source = c.optional_text(key("source")).value_or("");
+  o.origin = fmt::format("calibration.observation[{}]", i);
   return o;
+}
+
+/// One row of calibration.observations_file, checked as the loader checks an inline row.
+Observation file_row(const reports::CsvFile& csv, std::size_t r,
+                     const std::set<std::string>& parameters) {
+  const auto cell = [&](const char* column) {
+    return csv.has_column(column) ? csv.text(r, column) : std::string();
+  };
+  Observation o;
+  o.response = cell("response");
+  const campaign::ResponseSpec* response = campaign::find_response(o.response);
+  if (response == nullptr) {
+    throw std::invalid_argument(fmt::format("'{}' is not a response", o.response));
+  }
+  o.at = setting_of(cell("at"));
+  const bool ratio = !cell("relative_to").empty();
+  if (ratio) o.reference = changed(o.at, setting_of(cell("relative_to")));
+  for (const ProcessSetting* s : {&o.at, o.reference ? &*o.reference : nullptr}) {
+    if (s == nullptr) continue;
+    for (const config::Assignment& a : s->values) {
+      if (parameters.count(a.key)) {
+        throw std::invalid_argument(
+            fmt::format("{} is a parameter being fitted; a setting cannot fix it", a.key));
+      }
+    }
+  }
+  o.unit = ratio ? kRatioUnit : response->unit;
+  const auto quantity = [&](const char* column) {
+    const std::string text = cell(column);
+    if (text.empty()) {
+      throw std::invalid_argument(fmt::format(
+          "{} needs a {}", ratio ? "a ratio row (relative_to)" : "a value row", column));
+    }
+    try {
+      return config::quantity_to_si(text, o.unit);
+    } catch (const std::exception& problem) {
+      throw std::invalid_argument(fmt::format("{} '{}': {}", column, text, problem.what()));
+    }
+  };
+  o.value = quantity(ratio ? "ratio" : "value");
+  o.uncertainty = quantity(ratio ? "ratio_uncertainty" : "uncertainty");
+  if (!(o.uncertainty > 0.0) || !std::isfinite(o.value)) {
+    throw std::invalid_argument("the value must be finite and its uncertainty positive");
+  }
+  const std::string held = cell("held_out");
+  if (held != "" && held != "true" && held != "false" && held != "1" && held != "0") {
+    throw std::invalid_argument(fmt::format("held_out '{}' is not true or false", held));
+  }
+  o.held_out = held == "true" || held == "1";
+  o.source = cell("source");
+  return o;
+}
+
+void read_observation_file(const config::Config& c, CalibrationSettings& s) {
+  const auto file = c.optional_text("calibration.observations_file");
+  if (!file) return;
+  const auto refuse = [&](const std::string& message) {
+    throw config::InputError({config::diagnostic_at(c, "calibration.observations_file", message)});
+  };
+  std::optional<reports::CsvFile> csv;
+  try {
+    csv = reports::CsvFile::parse(
+        config::read_bounded(*file, config::kMaximumDataBytes,
+                             config::diagnostic_at(c, "calibration.observations_file", "").where,
+                             "calibration.observations_file"),
+        *file);
+  } catch (const config::InputError&) {
+    throw;
+  } catch (const std::exception& unreadable) {
+    refuse(unreadable.what());
+  }
+  std::set<std::string> parameters;
+  for (const Parameter& p : s.parameters) parameters.insert(p.key);
+  for (std::size_t r = 0; r < csv->rows(); ++r) {
+    const std::string where =
+        fmt::format("{}:{}", std::filesystem::path(*file).filename().string(), r + 2);
+    try {
+      Observation o = file_row(*csv, r, parameters);
+      o.row = s.observations.size() + 1;
+      o.origin = where;
+      s.observations.push_back(std::move(o));
+    } catch (const std::invalid_argument& wrong) {
+      refuse(fmt::format("{}: {}", where, wrong.what()));
+    }
+  }
+  if (csv->rows() == 0) refuse(fmt::format("{} holds no rows", *file));
+  if (std::none_of(s.observations.begin(), s.observations.end(),
+                   [](const Observation& o) { return !o.held_out; })) {
+    refuse("every observation is held out: nothing is left to fit the parameters to");
+  }
 }
 
 }  // namespace
@@ -102,10 +200,6 @@ std::string ProcessSetting::text() const {
   return out;
 }
 
-std::string Observation::key() const {
-  return fmt::format("calibration.observation[{}]", row);
-}
-
 CalibrationSettings read_calibration_settings(const config::Config& c,
                                               const std::string& file_stem) {
   CalibrationSettings s;
@@ -122,6 +216,7 @@ CalibrationSettings read_calibration_settings(const config::Config& c,
   for (std::size_t i = 1; i <= c.entries("calibration.observation"); ++i) {
     s.observations.push_back(observation(c, i));
   }
+  read_observation_file(c, s);
   return s;
 }
 

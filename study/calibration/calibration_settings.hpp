@@ -44,9 +44,11 @@ struct Observation {
   bool held_out = false;
   std::string source{};
 
+  std::string origin{};  ///< "calibration.observation[2]", or "rows.csv:3" for a file's row
+
   bool is_ratio() const { return reference.has_value(); }
-  /// "calibration.observation[2]", for messages.
-  std::string key() const;
+  /// Where the row was written, for messages.
+  const std::string& key() const { return origin; }
 };
 
 struct CalibrationSettings {
@@ -62,7 +64,8 @@ struct CalibrationSettings {
 };
 
 /// The calibration settings of a loaded calibration file; `file_stem` names it when
-/// calibration.name is unset.
+/// calibration.name is unset. Reads calibration.observations_file too, and throws
+/// config::InputError at that key naming the file's line when a row of it is wrong.
 CalibrationSettings read_calibration_settings(const config::Config& config,
                                               const std::string& file_stem);
 

@@ -383,8 +383,16 @@ int calibrate_command(const Arguments& args) {
         args.input);
     return kBadInput;
   }
-  const calibration::CalibrationSettings settings = calibration::read_calibration_settings(
-      *config, std::filesystem::path(args.input).stem().string());
+  calibration::CalibrationSettings settings;
+  try {
+    settings = calibration::read_calibration_settings(
+        *config, std::filesystem::path(args.input).stem().string());
+  } catch (const config::InputError& rejected) {
+    for (const config::Diagnostic& problem : rejected.diagnostics()) {
+      std::cerr << problem.format() << '\n';
+    }
+    return kBadInput;
+  }
   calibration::CalibrationOptions options;
   options.directory = args.output.empty() ? std::filesystem::path("out") / settings.name
                                           : std::filesystem::path(args.output);

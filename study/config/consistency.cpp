@@ -529,7 +529,8 @@ class Rules {
     if (usable > 0 && fitted == 0) {
       fail(entry_key("calibration.observation", 1, "held_out"), "",
            "every observation is held out: nothing is left to fit the parameters to");
-    } else if (config_.entries("calibration.observation") == 0) {
+    } else if (config_.entries("calibration.observation") == 0 &&
+               !config_.has_value("calibration.observations_file")) {
       fail("calibration.samples", "",
            "a calibration needs at least one [[calibration.observation]] to fit to");
     }

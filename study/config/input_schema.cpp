@@ -724,6 +724,13 @@ std::vector<KeySpec> campaign_keys() {
           .non_negative()
           .fallback(std::int64_t{1})
           .doc("seed of the design, the beds, the least-squares starts and the posterior's chains"),
+      key("calibration.observations_file")
+          .path()
+          .optional()
+          .doc("CSV of further observation rows, one per line: columns response, at, and value "
+               "and uncertainty, or relative_to, ratio and ratio_uncertainty (values with units, "
+               "as in [[calibration.observation]]), optionally held_out (true or false) and "
+               "source"),
       key("calibration.chains")
           .integer()
           .range(1, 64)

@@ -226,6 +226,41 @@ uncertainty = "0.001 J"
   EXPECT_FALSE(fs::exists(out()));
 }
 
+TEST_F(Calibration, ObservationRowsComeFromACsvFileCheckedLineByLine) {
+  const std::string header = "response,at,value,uncertainty,held_out,source\n";
+  write("rows.csv", header +
+                        "absorbed_energy,laser.power = 150 W,0.0627 J,0.00125 J,false,run 1\n"
+                        "absorbed_energy,\"laser.power = 250 W, laser.speed = 900 mm/s\","
+                        "0.104 J,0.00209 J,,run 2\n"
+                        "absorbed_energy,laser.power = 200 W,0.0835 J,0.00167 J,true,\n");
+  const fs::path file = write("calibrate.toml", tiny_input("") + R"(
+[calibration]
+samples = 4
+observations_file = "rows.csv"
+
+[[calibration.parameter]]
+key = "laser.absorptivity"
+min = 0.2
+max = 0.8
+)");
+  const auto planned =
+      run_dmls("calibrate " + file.string() + " -o " + out().string() + " --dry-run", folder_);
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  EXPECT_NE(planned.err.find("3 observation(s) at 3 setting(s)"), std::string::npos) << planned.err;
+  EXPECT_NE(planned.err.find("laser.power = 250 W, laser.speed = 900 mm/s"), std::string::npos)
+      << planned.err;
+  // A row in the wrong unit is refused at the key, naming the file's line, before anything is
+  // written.
+  write("rows.csv", header + "absorbed_energy,laser.power = 150 W,0.0627 W,0.00125 J,false,\n");
+  const auto refused = run_dmls("calibrate " + file.string() + " -o " + out().string(), folder_);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("calibrate.toml:33:21: error: calibration.observations_file: "
+                             "rows.csv:2: value '0.0627 W': unit 'W' has the wrong dimension"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
 TEST_F(Calibration, AKilledCalibrationResumesToTheSameFit) {
   const fs::path file = write("calibrate.toml", absorptivity_calibration(0.0627, 0.1044, 0.0835));
   const pid_t child = fork();
