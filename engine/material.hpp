@@ -5,6 +5,7 @@
 // mechanics modulus may be softer than the true one (a common DEM practice that allows a larger
 // time step); the true modulus is kept for the thermal contact area.
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -48,5 +49,11 @@ struct Material {
     return mechanics_youngs_modulus / (2.0 * (1.0 + poisson_ratio));
   }
 };
+
+/// The temperature counted as sintering for a material: the study's `sintering_temperature`
+/// (thermal.sintering_temperature), or the material's solidus when that is NaN (unset).
+inline double sintering_threshold(const Material& material, double sintering_temperature) {
+  return std::isnan(sintering_temperature) ? material.solidus : sintering_temperature;
+}
 
 }  // namespace dmls::engine

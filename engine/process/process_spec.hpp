@@ -78,6 +78,12 @@ struct LaserSpec {
   bool keep_maximum = true;
   /// The longest step a thermal step may take as a fraction of the spot radius over the speed.
   double beam_travel = 0.1;
+
+  /// The scan lines' angle in `layer` (1-based): the first layer's, turned by the rotation once
+  /// per layer since.
+  double hatch_angle_of_layer(int layer) const {
+    return scan.hatch_angle + (layer - 1) * layer_rotation;
+  }
 };
 
 /// Conduction only, for `duration`.

@@ -96,7 +96,7 @@ void require_powder_under(const Particles& p, const ScanRectangle& area, int lay
 void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   require_powder_under(particles_, s.scan.area, position_.layer);
   ScanSettings scan = s.scan;
-  scan.hatch_angle += (position_.layer - 1) * s.layer_rotation;
+  scan.hatch_angle = s.hatch_angle_of_layer(position_.layer);
   const ScanPath path(scan);
   observer_->scan_path(position_.layer, path);
   const bool surface = s.source != SourceKind::rosenthal;

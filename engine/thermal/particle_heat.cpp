@@ -9,7 +9,7 @@ namespace dmls::engine {
 ParticleHeat::ParticleHeat(const std::vector<Material>& materials, double sintering_temperature) {
   for (const Material& m : materials) {
     curves_.emplace_back(m);
-    const double sintering = std::isnan(sintering_temperature) ? m.solidus : sintering_temperature;
+    const double sintering = sintering_threshold(m, sintering_temperature);
     thresholds_.push_back(
         {sintering, m.solidus, m.liquidus, m.boiling_point, curves_.back().constant_capacity()});
   }

@@ -288,7 +288,7 @@ std::vector<std::pair<std::string, double>> derived_columns(const Config& p) {
   const double speed = p.real("laser.speed");
   const double hatch = p.real("laser.hatch");
   return {{"energy_density", energy_density(power, speed, hatch, p.real("bed.layer_thickness"))},
-          {"build_rate", speed * hatch}};
+          {"build_rate", build_rate(speed, hatch)}};
 }
 
 }  // namespace dmls::campaign

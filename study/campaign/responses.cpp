@@ -29,9 +29,7 @@ RegionHistory region_history(const simulation::SimulationResult& r,
                              const engine::LaserSpec& laser) {
   const engine::Particles& p = r.particles;
   const engine::Material& m = r.spec.materials[static_cast<std::size_t>(r.spec.powder.material)];
-  const double threshold = std::isnan(r.spec.thermal.sintering_temperature)
-                               ? m.solidus
-                               : r.spec.thermal.sintering_temperature;
+  const double threshold = engine::sintering_threshold(m, r.spec.thermal.sintering_temperature);
   const std::vector<bool> surface = simulation::surface_particles(p);
   const engine::ScanPath path(laser.scan);  // the first layer's lines
   std::size_t count = 0, sintered = 0, molten = 0, on_surface = 0, in_window = 0;
@@ -96,6 +94,10 @@ double energy_density(double power, double speed, double hatch, double layer) {
   return power / (speed * hatch * layer);
 }
 
+double build_rate(double speed, double hatch) {
+  return speed * hatch;
+}
+
 std::vector<double> compute_responses(const simulation::SimulationResult& r) {
   double peak_mean = kNaN, peak = kNaN;
   for (const simulation::TimeSeriesRow& row : r.rows) {
@@ -121,7 +123,7 @@ std::vector<double> compute_responses(const simulation::SimulationResult& r) {
           laser ? energy_density(laser->power, laser->scan.speed, laser->scan.hatch,
                                  r.spec.bed.layer_thickness)
                 : kNaN,
-          laser ? laser->scan.speed * laser->scan.hatch : kNaN,
+          laser ? build_rate(laser->scan.speed, laser->scan.hatch) : kNaN,
           r.wall_seconds,
           history.in_window};
 }

@@ -35,4 +35,7 @@ std::vector<double> compute_responses(const simulation::SimulationResult& result
 /// The volumetric energy density E = P / (v h t), J/m^3, of the point's laser and layer.
 double energy_density(double power, double speed, double hatch, double layer);
 
+/// The build rate v h, m^2/s: the area the laser scans per second.
+double build_rate(double speed, double hatch);
+
 }  // namespace dmls::campaign

@@ -60,7 +60,7 @@ class Observer : public SimulationOutput {
   LaserEnd laser_end(const engine::ProcessState& s) const {
     const engine::LaserSpec& laser = std::get<engine::LaserSpec>(
         s.position.stage < spec_.stages.size() ? spec_.stages[s.position.stage] : spec_.stages[0]);
-    const double angle = laser.scan.hatch_angle + (s.position.layer - 1) * laser.layer_rotation;
+    const double angle = laser.hatch_angle_of_layer(s.position.layer);
     return {temperature_statistics(s.particles, area_),
             temperature_statistics(s.particles, area_, surface_particles(s.particles)),
             hatch_modulation(s.particles, area_, angle, laser.scan.hatch), s.time};
