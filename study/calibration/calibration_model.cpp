@@ -17,21 +17,25 @@ CalibrationModel::CalibrationModel(
                                   " observes");
     }
     if (!o.held_out) fitted_.push_back(&o);
+    row_settings_.push_back(
+        {plan_.index_of(o.at),
+         o.reference ? std::optional<std::size_t>(plan_.index_of(*o.reference)) : std::nullopt});
   }
 }
 
 RowPrediction CalibrationModel::at(const std::string& response, const Eigen::VectorXd& theta,
-                                   const ProcessSetting& setting) const {
-  const Eigen::VectorXd x = plan_.point(theta, plan_.index_of(setting));
+                                   std::size_t setting) const {
+  const Eigen::VectorXd x = plan_.point(theta, setting);
   const optimizer::Prediction p = surrogates_.at(response)->predict(x.transpose());
   return {p.mean(0), std::sqrt(p.sd(0) * p.sd(0) + p.noise_variance)};
 }
 
 RowPrediction CalibrationModel::predict(const Observation& row,
                                         const Eigen::VectorXd& theta) const {
-  const RowPrediction top = at(row.response, theta, row.at);
-  if (!row.reference) return top;
-  const RowPrediction bottom = at(row.response, theta, *row.reference);
+  const RowSettings& settings = row_settings_.at(row.row - 1);
+  const RowPrediction top = at(row.response, theta, settings.at);
+  if (!settings.reference) return top;
+  const RowPrediction bottom = at(row.response, theta, *settings.reference);
   const double ratio = top.mean / bottom.mean;
   // First order: (sd_r / r)² = (sd_a / a)² + (sd_b / b)², the two predictions independent.
   const double relative = std::hypot(top.sd / top.mean, bottom.sd / bottom.mean);

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,12 +43,19 @@ class CalibrationModel {
 
  private:
   RowPrediction at(const std::string& response, const Eigen::VectorXd& theta,
-                   const ProcessSetting& setting) const;
+                   std::size_t setting) const;
+  /// The plan's index of each row's setting (and reference), by row - 1: found once, not at
+  /// every evaluation of the least squares and the chains.
+  struct RowSettings {
+    std::size_t at = 0;
+    std::optional<std::size_t> reference{};
+  };
 
   const CalibrationSettings& settings_;
   const CalibrationPlan& plan_;
   std::map<std::string, std::shared_ptr<const optimizer::Surrogate>> surrogates_;
   std::vector<const Observation*> fitted_;
+  std::vector<RowSettings> row_settings_;
 };
 
 }  // namespace dmls::calibration

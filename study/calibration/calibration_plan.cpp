@@ -89,10 +89,6 @@ Eigen::MatrixXd CalibrationPlan::design_points() const {
   return points;
 }
 
-ProcessSetting resolved(const CalibrationPlan& plan, const ProcessSetting& setting) {
-  return plan.settings.at(plan.index_of(setting));
-}
-
 CalibrationPlan make_calibration_plan(const config::Config& config,
                                       const CalibrationSettings& settings) {
   CalibrationPlan plan;

@@ -39,10 +39,6 @@ struct CalibrationPlan {
 CalibrationPlan make_calibration_plan(const config::Config& config,
                                       const CalibrationSettings& settings);
 
-/// The setting as the plan resolves it: every setting key, the input's value where the setting
-/// names none.
-ProcessSetting resolved(const CalibrationPlan& plan, const ProcessSetting& setting);
-
 /// The TOML text of a campaign over the plan's `points` (rows in the order of `factors`), written
 /// to `points_file`: the calibration file's input without its [calibration] sections, the
 /// constant setting keys set, `[campaign]` (name, seed, replicates), a list design over the

@@ -24,10 +24,15 @@ using config::entry_key;
 /// A ratio of a response at two settings has no unit ("1", as the schema writes pure numbers).
 const std::string kRatioUnit = "1";
 
-ProcessSetting setting_of(const std::string& text) {
-  ProcessSetting s{config::parse_assignments(text, config::input_schema())};
+/// Settings are kept sorted by key, so that equal settings compare equal however written.
+void sort_by_key(ProcessSetting& s) {
   std::sort(s.values.begin(), s.values.end(),
             [](const config::Assignment& a, const config::Assignment& b) { return a.key < b.key; });
+}
+
+ProcessSetting setting_of(const std::string& text) {
+  ProcessSetting s{config::parse_assignments(text, config::input_schema())};
+  sort_by_key(s);
   return s;
 }
 
@@ -43,8 +48,7 @@ ProcessSetting changed(const ProcessSetting& at, const ProcessSetting& change) {
       s.values.push_back(a);
     }
   }
-  std::sort(s.values.begin(), s.values.end(),
-            [](const config::Assignment& a, const config::Assignment& b) { return a.key < b.key; });
+  sort_by_key(s);
   return s;
 }
 
