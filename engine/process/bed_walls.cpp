@@ -1,6 +1,8 @@
 #include "bed_walls.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace dmls::engine {
 
@@ -50,21 +52,74 @@ std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec&
   return on_rim;
 }
 
-double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed) {
-  return (bed.length + 3.0 * max_diameter) / blade_speed;
+double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed,
+                         double setback) {
+  return (bed.length + 3.0 * max_diameter + setback) / blade_speed;
+}
+
+double lower_edge_setback(const TriangleMesh& blade) {
+  const std::vector<Vec3>& v = blade.vertices();
+  double low = v.front().z;
+  double front = v.front().x;
+  for (const Vec3& p : v) {
+    low = std::min(low, p.z);
+    front = std::max(front, p.x);
+  }
+  double lowest_front = -std::numeric_limits<double>::infinity();
+  const double tolerance = 1e-6 * std::abs(front - low) + 1e-12;
+  for (const Vec3& p : v) {
+    if (p.z <= low + tolerance) lowest_front = std::max(lowest_front, p.x);
+  }
+  return front - lowest_front;
+}
+
+std::vector<bool> inside_walls(const Particles& particles, const std::vector<Wall>& walls) {
+  std::vector<bool> inside(particles.size(), false);
+  for (const Wall& wall : walls) {
+    visit_geometry(wall, [&](const auto& geometry) {
+      WallTouches touches;
+      for (std::size_t i = 0; i < particles.size(); ++i) {
+        const double r = particles.radius[i];
+        geometry.touch(particles.position[i], r, touches);
+        for (int k = 0; k < touches.count; ++k) {
+          if (touches.items[k].distance < r * (1.0 - 1e-9)) inside[i] = true;
+        }
+      }
+    });
+  }
+  return inside;
 }
 
 std::vector<Wall> recoat_walls(const BedSpec& bed, double layer_top, double max_diameter,
-                               double blade_speed) {
+                               double blade_speed, const TriangleMesh* blade_mesh) {
   const double d = max_diameter;
   std::vector<Wall> walls = bed_walls(bed, layer_top, d, FarWall::overflow_edge);
-  Wall blade{.geometry = BoxWall({-2.0 * d, -bed.width, layer_top},
-                                 {0.0, 2.0 * bed.width, layer_top + 1.0}, Containment::obstacle),
+  WallGeometry shape =
+      blade_mesh
+          ? WallGeometry(blade_mesh->translated({0.0, 0.0, layer_top}))
+          : WallGeometry(BoxWall({-2.0 * d, -bed.width, layer_top},
+                                 {0.0, 2.0 * bed.width, layer_top + 1.0}, Containment::obstacle));
+  const double setback = blade_mesh ? lower_edge_setback(*blade_mesh) : 0.0;
+  Wall blade{.geometry = std::move(shape),
              .velocity = {blade_speed, 0.0, 0.0},
-             .removal_time = recoat_sweep_time(bed, d, blade_speed)};
+             .removal_time = recoat_sweep_time(bed, d, blade_speed, setback)};
   blade.material = bed.wall_material;
   walls.push_back(std::move(blade));
   return walls;
+}
+
+void add_fixed_mesh_walls(const ProcessSpec& spec, std::vector<Wall>& walls) {
+  for (const MeshWallSpec& mesh : spec.mesh_walls) {
+    if (mesh.motion != WallMotion::fixed) continue;
+    walls.push_back(Wall{.geometry = mesh.mesh, .material = spec.bed.wall_material});
+  }
+}
+
+const TriangleMesh* blade_mesh(const ProcessSpec& spec) {
+  for (const MeshWallSpec& mesh : spec.mesh_walls) {
+    if (mesh.motion == WallMotion::blade) return &mesh.mesh;
+  }
+  return nullptr;
 }
 
 Domain bed_domain(const BedSpec& bed, double max_diameter, FarWall far) {

@@ -38,15 +38,32 @@ std::vector<Wall> bed_walls(const BedSpec& bed, double layer_top, double max_dia
 std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec& bed,
                                       double layer_top, double max_diameter);
 
-/// How long the recoater blade takes to carry its front from x = 0 past the far wall (by three
-/// diameters, so that the powder it pushed has dropped over the edge).
-double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed);
+/// How long the recoater blade takes to carry its lower edge past the far wall (by three
+/// diameters, so that the powder it pushed has dropped over the edge). The straight blade's lower
+/// edge starts at x = 0; a mesh blade's (the frontmost of its lowest points) `setback` behind it.
+double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed,
+                         double setback = 0.0);
+
+/// How far a mesh blade's lower edge (the frontmost of its lowest points) lies behind its front,
+/// in the blade's frame (MeshWallSpec): zero for a square edge, the radius for a rounded one.
+double lower_edge_setback(const TriangleMesh& blade);
 
 /// The bed's walls during recoating, the blade last: an obstacle box whose bottom is at the layer
-/// height, moving at `blade_speed` along x and removed after the sweep; the far wall is an
-/// overflow edge (see above).
+/// height, or `blade_mesh` (in the blade's frame, MeshWallSpec) with its lower edge there, moving
+/// at `blade_speed` along x and removed after the sweep; the far wall is an overflow edge (see
+/// above).
 std::vector<Wall> recoat_walls(const BedSpec& bed, double layer_top, double max_diameter,
-                               double blade_speed);
+                               double blade_speed, const TriangleMesh* blade_mesh = nullptr);
+
+/// The particles that overlap one of `walls` (by more than 1e-9 of their radius): a pour that
+/// does not know a fixture in the bed places some inside it.
+std::vector<bool> inside_walls(const Particles& particles, const std::vector<Wall>& walls);
+
+/// Appends the input's fixed mesh walls (MeshWallSpec), with the bed's wall material, to `walls`.
+void add_fixed_mesh_walls(const ProcessSpec& spec, std::vector<Wall>& walls);
+
+/// The input's blade mesh, or nullptr when the recoater's blade is the straight one.
+const TriangleMesh* blade_mesh(const ProcessSpec& spec);
 
 /// The region particles may occupy: a little beyond the walls, so that a particle leaving it
 /// (escaping through a gap) is removed and counted. With an overflow edge it ends at the far

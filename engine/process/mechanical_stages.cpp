@@ -97,15 +97,31 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
        spec_.powder.initial_temperature},
       spec_.seed + static_cast<std::uint64_t>(position_.layer),
       20000};
+  const std::size_t bed_below = particles_.size();
   const InsertionSummary poured = insert_particles(particles_, request);
   const DemSettings settings = mechanics_settings(FarWall::gate);
   mechanics_opening_ = ledger_;
-  DemSystem system(std::move(particles_), spec_.materials,
-                   bed_walls(bed, layer_top(), max_diameter(), FarWall::gate), settings);
+  std::vector<Wall> walls = bed_walls(bed, layer_top(), max_diameter(), FarWall::gate);
+  std::vector<Wall> fixtures;
+  add_fixed_mesh_walls(spec_, fixtures);
+  // The pour fills the bed's box; what it places inside a fixture is not poured (the bed below
+  // rests against the fixtures, overlapping them as any contact does, and stays).
+  std::vector<bool> keep = inside_walls(particles_, fixtures);
+  keep.flip();
+  std::fill(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(bed_below), true);
+  const auto not_poured = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), false));
+  particles_.keep_only(keep);
+  walls.insert(walls.end(), fixtures.begin(), fixtures.end());
+  DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
   const double fall = std::sqrt(2.0 * height / std::max(spec_.gravity, 1e-12));
   begin_sampling(report.type, s.max_duration);
   settle(system, s.settle_speed, fall, s.max_duration, report);
-  report.note = fmt::format("poured {} particles; {}", poured.count, report.note);
+  report.note = fmt::format("poured {} particles{}; {}", poured.count - not_poured,
+                            not_poured > 0 ? fmt::format(" ({} more fell inside the fixed walls "
+                                                         "and were not poured)",
+                                                         not_poured)
+                                           : std::string(),
+                            report.note);
   finish_mechanics(system, report);
 }
 
@@ -121,8 +137,11 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
         "top",
         position_.layer, thinner));
   }
-  const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed);
-  std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed);
+  const TriangleMesh* blade = blade_mesh(spec_);
+  const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed,
+                                         blade ? lower_edge_setback(*blade) : 0.0);
+  std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed, blade);
+  add_fixed_mesh_walls(spec_, walls);
   const DemSettings settings = mechanics_settings(FarWall::overflow_edge);
   mechanics_opening_ = ledger_;
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);

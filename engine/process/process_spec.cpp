@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -56,7 +57,48 @@ void check_stage(const ProcessSpec& spec, const StageSpec& stage) {
       stage);
 }
 
+/// A blade mesh must start at the bed's near end (its front at x = 0 in its frame: behind the
+/// powder, and where the sweep's duration counts from), have its lower edge at the layer's top
+/// (z = 0) and sweep the whole width (y from 0 to the bed's width).
+void check_blade(const ProcessSpec& spec, const TriangleMesh& blade) {
+  Vec3 low = blade.vertices().front();
+  Vec3 high = low;
+  for (const Vec3& v : blade.vertices()) {
+    low = {std::min(low.x, v.x), std::min(low.y, v.y), std::min(low.z, v.z)};
+    high = {std::max(high.x, v.x), std::max(high.y, v.y), std::max(high.z, v.z)};
+  }
+  const double tolerance = 1e-6 * norm(high - low);
+  const std::string name = fmt::format("blade mesh '{}'", blade.name());
+  require(std::abs(high.x) <= tolerance,
+          fmt::format("{}: its front is at x = {:g} m in the blade's frame; it must be at x = 0, "
+                      "the bed's near end when the sweep starts (ahead of it, the blade would "
+                      "start inside the powder; behind it, stop short of the far edge)",
+                      name, high.x));
+  require(std::abs(low.z) <= tolerance,
+          fmt::format("{}: its lowest point is at z = {:g} m in the blade's frame; the lower "
+                      "edge must be at z = 0, which the recoat places at the layer's top",
+                      name, low.z));
+  require(low.y <= tolerance && high.y >= spec.bed.width - tolerance,
+          fmt::format("{}: it spans y = {:g} to {:g} m; it must span the bed's width, 0 to {:g} "
+                      "m, or powder passes beside it",
+                      name, low.y, high.y, spec.bed.width));
+}
+
 }  // namespace
+
+void check_mesh_walls(const ProcessSpec& spec) {
+  int blades = 0;
+  for (const MeshWallSpec& wall : spec.mesh_walls) {
+    if (wall.motion != WallMotion::blade) continue;
+    ++blades;
+    check_blade(spec, wall.mesh);
+  }
+  require(blades <= 1, fmt::format("{} walls are the recoater's blade; there is one", blades));
+  const bool recoats = std::any_of(spec.stages.begin(), spec.stages.end(), [](const auto& stage) {
+    return std::holds_alternative<RecoatSpec>(stage);
+  });
+  require(blades == 0 || recoats, "a blade wall is given but no stage recoats");
+}
 
 void check_process_spec(const ProcessSpec& spec) {
   require(!spec.materials.empty(), "a process needs at least one material");
@@ -82,6 +124,7 @@ void check_process_spec(const ProcessSpec& spec) {
   require(std::isnan(spec.snapshot_interval) || positive(spec.snapshot_interval),
           "snapshot interval must be positive");
   for (const StageSpec& stage : spec.stages) check_stage(spec, stage);
+  check_mesh_walls(spec);
 }
 
 RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s) {

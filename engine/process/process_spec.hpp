@@ -17,6 +17,7 @@
 #include "engine/material.hpp"
 #include "engine/thermal/conductance.hpp"
 #include "engine/thermal/thermal_solver.hpp"
+#include "engine/walls/triangle_mesh.hpp"
 
 namespace dmls::engine {
 
@@ -60,6 +61,24 @@ struct RecoatSpec {
   double max_settle = 0.01;
 };
 
+/// How a wall the input adds (MeshWallSpec) moves.
+enum class WallMotion {
+  fixed,  ///< stands still in the bed's frame through every deposit and recoat
+  /// The recoater's blade, in place of the straight one: given in the blade's frame (x = 0 at
+  /// its front when the sweep starts, z = 0 at its lower edge), placed at each layer's top and
+  /// swept along +x at the recoat's blade speed, and gone after the sweep.
+  blade,
+};
+
+/// A wall of any shape from CAD (an STL file) added to the bed's own: a fixture standing in the
+/// bed (a dispenser, a baffle) or a recoater blade of its own profile (rounded, chamfered, a
+/// roller's section). It takes part in the mechanical stages with the bed's wall material and
+/// exchanges no heat; the thermal stages, which freeze the bed, do not see it.
+struct MeshWallSpec {
+  TriangleMesh mesh;
+  WallMotion motion = WallMotion::fixed;
+};
+
 enum class SourceKind { rosenthal, gaussian, tophat };
 
 struct LaserSpec {
@@ -97,7 +116,8 @@ struct ProcessSpec {
   std::vector<Material> materials{Material{}};
   BedSpec bed;
   PowderSpec powder;
-  std::vector<StageSpec> stages;  ///< one layer's cycle
+  std::vector<StageSpec> stages;         ///< one layer's cycle
+  std::vector<MeshWallSpec> mesh_walls;  ///< at most one of them a blade
   int layers = 1;
   double gravity = 9.81;
   double mechanics_step = 5e-7;  ///< s
@@ -120,8 +140,14 @@ struct ProcessSpec {
 };
 
 /// Throws std::invalid_argument naming the first inconsistent value (a spot larger than the
-/// bed, a hatch of zero, a scan area outside the bed, a negative time, ...).
+/// bed, a hatch of zero, a scan area outside the bed, a negative time, a blade mesh that would
+/// start inside the powder or leave a side of the bed unswept, ...).
 void check_process_spec(const ProcessSpec& spec);
+
+/// The part of check_process_spec about `mesh_walls`: at most one blade, a stage that recoats for
+/// it, and a blade that starts at the bed's near end (its front at x = 0 in its frame), has its
+/// lower edge at z = 0 and spans the bed's width.
+void check_mesh_walls(const ProcessSpec& spec);
 
 /// The Rosenthal field a laser stage of `spec` imposes: the powder material's constants, the
 /// cap (laser max_temperature, else the liquidus), the imposed depth (else one diameter of the

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -147,12 +148,17 @@ bool starts_with_solid(const std::string& bytes) {
 
 }  // namespace
 
-TriangleMesh read_stl(const std::filesystem::path& path) {
+TriangleMesh read_stl(const std::filesystem::path& path, double length_unit) {
+  if (!(length_unit > 0.0) || !std::isfinite(length_unit))
+    fail(path, "the length unit must be positive and finite, not " + std::to_string(length_unit));
   const std::string bytes = read_bytes(path);
-  if (is_binary(bytes)) return TriangleMesh(binary_corners(bytes), path.string());
+  const auto mesh = [&](std::vector<Vec3> corners) {
+    for (Vec3& corner : corners) corner = length_unit * corner;
+    return TriangleMesh(corners, path.string());
+  };
+  if (is_binary(bytes)) return mesh(binary_corners(bytes));
   const bool text = bytes.find('\0') == std::string::npos;
-  if (starts_with_solid(bytes) && text)
-    return TriangleMesh(ascii_corners(bytes, path), path.string());
+  if (starts_with_solid(bytes) && text) return mesh(ascii_corners(bytes, path));
   const std::string not_ascii =
       std::string("not ASCII (") + (text ? "no 'solid' at the start" : "not text") + ")";
   if (bytes.size() < kBinaryHeader)

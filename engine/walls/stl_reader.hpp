@@ -13,7 +13,9 @@ namespace dmls::engine {
 /// that); otherwise it must be ASCII. Facet normals are ignored (the mesh is two-sided and
 /// exporters often write them wrong). Throws std::runtime_error naming the file when it cannot be
 /// read or is malformed or truncated, and the mesh's std::invalid_argument when its triangles do
-/// not make a valid mesh (none, degenerate, non-manifold).
-TriangleMesh read_stl(const std::filesystem::path& path);
+/// not make a valid mesh (none, degenerate, non-manifold). STL carries no unit: every coordinate
+/// is multiplied by `length_unit`, the length of one of the file's units in metres (1e-3 for a
+/// file in millimetres, as most CAD exports are).
+TriangleMesh read_stl(const std::filesystem::path& path, double length_unit = 1.0);
 
 }  // namespace dmls::engine

@@ -141,6 +141,15 @@ TriangleMesh::TriangleMesh(const std::vector<Vec3>& corners, std::string name)
   grid_ = walls_detail::TriangleGrid(std::move(boxes));
 }
 
+TriangleMesh TriangleMesh::translated(const Vec3& offset) const {
+  std::vector<Vec3> corners;
+  corners.reserve(3 * triangles_.size());
+  for (const Triangle& t : triangles_) {
+    for (const Vec3& corner : {t.a, t.b, t.c}) corners.push_back(corner + offset);
+  }
+  return TriangleMesh(corners, name_);
+}
+
 void TriangleMesh::build_triangles(const std::vector<Vec3>& corners) {
   check_soup(corners, name_);
   const double tolerance = weld_tolerance(corners);

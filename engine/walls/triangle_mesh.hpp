@@ -37,6 +37,10 @@ class TriangleMesh {
   /// no triangles, non-finite corners, degenerate (zero-area) triangles or non-manifold edges.
   TriangleMesh(const std::vector<Vec3>& corners, std::string name);
 
+  /// The same mesh moved by `offset`: its triangles in the same order, so features keep their ids
+  /// (a recoater blade placed at each layer's height).
+  TriangleMesh translated(const Vec3& offset) const;
+
   const std::string& name() const { return name_; }
   std::size_t triangle_count() const { return triangles_.size(); }
   std::size_t edge_count() const { return edges_.size(); }

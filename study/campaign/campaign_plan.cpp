@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "campaign/responses.hpp"
@@ -50,10 +51,18 @@ std::string exact_text(const config::Value& v) {
 template <class Include>
 std::string fingerprint(const Config& c, Include&& include) {
   std::uint64_t hash = 1469598103934665603ULL;
+  const auto add = [&](const std::string& text) {
+    for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
+  };
   for (const config::Setting& s : c.settings()) {
     if (!include(s.name)) continue;
-    const std::string text = s.name + "=" + (s.value ? exact_text(*s.value) : "-") + ";";
-    for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
+    add(s.name + "=" + (s.value ? exact_text(*s.value) : "-") + ";");
+    // A file the run reads (particles, a wall's mesh) counts by its content: an edited file
+    // under the same name is another input (the loader has bounded its size).
+    if (s.spec && s.spec->kind == config::Kind::path && s.value) {
+      std::ifstream in(std::get<std::string>(*s.value), std::ios::binary);
+      add(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
   }
   return fmt::format("{:016x}", hash);
 }
@@ -255,6 +264,7 @@ bool makes_the_bed(const Config& c, const std::string& name) {
   if (starts_with(name, "stage[")) {
     return static_cast<std::size_t>(std::stoul(name.substr(6))) <= mechanical;
   }
+  if (starts_with(name, "wall[")) return true;  // the walls of every deposit and recoat
   for (const char* key :
        {"material.preset", "material.density", "material.mechanics_youngs_modulus",
         "material.poisson_ratio", "material.restitution", "material.friction",

@@ -28,6 +28,12 @@ std::vector<Section> sections() {
        "The process stages, in order (`[[stage]]`, one table per stage). Without any, the "
        "reference cycle runs: deposit, recoat, laser, hold.",
        true, "type", false},
+      {"wall",
+       "Walls of any shape from CAD added to the bed's own (`[[wall]]`, one table per wall): a "
+       "triangle mesh read from an STL file, standing in the bed through every deposit and "
+       "recoat or carried by the recoater in place of its straight blade. The bed's wall material; "
+       "no heat exchange.",
+       true, "type", false},
       {"campaign", "A parameter study: its name and random seed.", false, "", true},
       {"campaign.threshold",
        "Limits a point's responses must meet (`[[campaign.threshold]]`): `min` and/or `max` in "
@@ -492,6 +498,30 @@ std::vector<KeySpec> stage_keys() {
   };
 }
 
+std::vector<KeySpec> wall_keys() {
+  return {
+      key("wall.type").choice({"mesh"}).required().doc("the wall's geometry: a triangle mesh"),
+      key("wall.file")
+          .path()
+          .required()
+          .doc("STL file (ASCII or binary) of the mesh: a welded surface, each edge shared by at "
+               "most two triangles"),
+      key("wall.length_unit")
+          .quantity("m")
+          .positive()
+          .fallback(1e-3)
+          .doc("the length of one unit of the file's coordinates (STL carries no unit; most CAD "
+               "exports are in millimetres)"),
+      key("wall.motion")
+          .choice({"fixed", "blade"})
+          .fallback(std::string("fixed"))
+          .doc("`fixed`: stands where the file puts it, in the bed's frame (the plate at z = 0, "
+               "the bed from x = 0 to bed.length and y = 0 to bed.width); `blade`: the recoater's "
+               "blade, in the blade's frame (front at x = 0, lower edge at z = 0, spanning the "
+               "bed's width), placed at each layer's top and swept at the recoat's blade speed"),
+  };
+}
+
 std::vector<std::string> response_names() {
   std::vector<std::string> names;
   for (const campaign::ResponseSpec& response : campaign::response_specs()) {
@@ -830,8 +860,9 @@ std::vector<KeySpec> campaign_keys() {
 
 std::vector<KeySpec> all_keys() {
   std::vector<KeySpec> keys;
-  for (auto part : {material_keys(), powder_keys(), bed_keys(), laser_keys(), thermal_keys(),
-                    atmosphere_keys(), time_and_output_keys(), stage_keys(), campaign_keys()}) {
+  for (auto part :
+       {material_keys(), powder_keys(), bed_keys(), laser_keys(), thermal_keys(), atmosphere_keys(),
+        time_and_output_keys(), stage_keys(), wall_keys(), campaign_keys()}) {
     keys.insert(keys.end(), part.begin(), part.end());
   }
   return keys;

@@ -11,6 +11,7 @@
 #include "engine/io/particle_checks.hpp"
 #include "engine/io/particle_csv.hpp"
 #include "engine/thermal/gas.hpp"
+#include "engine/walls/stl_reader.hpp"
 #include "simulation/plausibility.hpp"
 
 namespace dmls::simulation {
@@ -231,6 +232,36 @@ void check_given_particles(const Config& c, const engine::Particles& p,
   }
 }
 
+/// Where a key of the file is, for a refusal of what its value names (a file's content).
+config::Location where_of(const Config& c, const std::string& key) {
+  const config::Setting* setting = c.find(key);
+  return setting->origin == config::Origin::file ? setting->where
+                                                 : config::Location{c.source_file(), 0, 0};
+}
+
+/// The [[wall]] meshes, each read from its STL file and checked as the process will use it.
+std::vector<engine::MeshWallSpec> mesh_walls(const Config& c, const engine::ProcessSpec& spec) {
+  std::vector<engine::MeshWallSpec> walls;
+  for (std::size_t i = 1; i <= c.entries("wall"); ++i) {
+    const std::string file = config::entry_key("wall", i, "file");
+    const std::filesystem::path path = c.text(file);  // resolved against the input's folder
+    config::check_bounded(path, config::kMaximumDataBytes, where_of(c, file), file);
+    const auto motion = c.text(config::entry_key("wall", i, "motion")) == "blade"
+                            ? engine::WallMotion::blade
+                            : engine::WallMotion::fixed;
+    try {
+      walls.push_back(
+          {engine::read_stl(path, c.real(config::entry_key("wall", i, "length_unit"))), motion});
+      engine::ProcessSpec with = spec;  // refused at the line of the wall that breaks a rule
+      with.mesh_walls = walls;
+      engine::check_mesh_walls(with);
+    } catch (const std::exception& e) {
+      config::reject_at(c, file, e.what());
+    }
+  }
+  return walls;
+}
+
 }  // namespace
 
 std::size_t first_thermal_stage(const engine::ProcessSpec& spec) {
@@ -273,6 +304,7 @@ ProcessSetup process_setup(const Config& c) {
                     particles, kMaximumParticles));
   }
   spec.stages = stages(c);
+  spec.mesh_walls = mesh_walls(c, spec);
   spec.layers = static_cast<int>(c.integer("bed.layers"));
   spec.gravity = c.real("bed.gravity");
   if (c.has_value("campaign.seed"))
@@ -290,11 +322,7 @@ ProcessSetup process_setup(const Config& c) {
   setup.time_step = mechanics_step(c, spec);
   if (auto file = c.optional_text("powder.file")) {
     const std::filesystem::path path = *file;  // the loader resolved it against the input's folder
-    const config::Setting* setting = c.find("powder.file");
-    config::check_bounded(path, config::kMaximumDataBytes,
-                          setting->origin == config::Origin::file
-                              ? setting->where
-                              : config::Location{c.source_file(), 0, 0},
+    config::check_bounded(path, config::kMaximumDataBytes, where_of(c, "powder.file"),
                           "powder.file");
     try {
       setup.initial_particles = engine::read_particle_csv(

@@ -25,6 +25,7 @@ using dmls::config::KeySpec;
 using dmls::config::Kind;
 using dmls::config::material_presets;
 using dmls::config::Range;
+using dmls::config::Section;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -241,7 +242,11 @@ TEST(SchemaInput, ChoiceKeysHaveDistinctChoices) {
   for (const KeySpec& key : input_schema().keys()) {
     if (key.kind != Kind::choice) continue;
     SCOPED_TRACE(key.name);
-    EXPECT_GE(key.choices.size(), 2u);
+    // A table array's kind may have one choice so far ([[wall]] type = "mesh"): the key is there
+    // so that files stay valid when the next kind is added.
+    const Section* section = input_schema().find_section(key.section());
+    const bool discriminator = section && section->discriminator == key.leaf();
+    EXPECT_GE(key.choices.size(), discriminator ? 1u : 2u);
     const std::set<std::string> distinct(key.choices.begin(), key.choices.end());
     EXPECT_EQ(distinct.size(), key.choices.size());
   }
