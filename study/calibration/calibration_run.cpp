@@ -1,6 +1,7 @@
 #include "calibration/calibration_run.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -294,6 +295,7 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
 
   json rows = json::array();
   int reproduced = 0, checked = 0;
+  std::vector<int> missed;  // fitted rows the fitted model does not reproduce
   for (const Observation& o : settings.observations) {
     const RowPrediction best = model.predict(o, fit.theta);
     std::vector<double> predictive;
@@ -334,6 +336,7 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
                              {"reproduced", std::abs(in_u) <= kReproduced}};
       ++checked;
       if (std::abs(in_u) <= kReproduced) ++reproduced;
+      if (!o.held_out && !(std::abs(in_u) <= kReproduced)) missed.push_back(o.row);
     }
     rows.push_back(row);
   }
@@ -405,6 +408,14 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
         fmt::format("verification: {} of {} rows reproduced within {} of their "
                     "uncertainties at the fitted parameters",
                     reproduced, checked, kReproduced));
+  }
+  outcome.missed_fitted_rows = missed;
+  if (!missed.empty()) {
+    lines.push_back(fmt::format(
+        "the fitted model does not reproduce row{} {} it was fitted to: no parameter in range "
+        "meets {} within {} uncertainties, so the calibration does not hold there",
+        missed.size() > 1 ? "s" : "", fmt::join(missed, ", "), missed.size() > 1 ? "them" : "it",
+        kReproduced));
   }
   const double acceptance_low =
       *std::min_element(posterior.acceptance.begin(), posterior.acceptance.end());

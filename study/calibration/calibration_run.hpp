@@ -38,6 +38,11 @@ struct CalibrationOutcome {
   int failed = 0;
   nlohmann::json record{};            ///< calibration.json
   std::vector<std::string> answer{};  ///< the paragraph for the screen, a line each
+  /// The rows fitted (not held out) that the verification at the fitted parameters does not
+  /// reproduce within two of their uncertainties: the calibrated model is held to the rows it
+  /// was fitted to, and `calibrate` fails when it misses one. A held-out row that differs is a
+  /// finding about the model's predictions, not a failure.
+  std::vector<int> missed_fitted_rows{};
 };
 
 /// Runs (or, with dry_run, describes) the calibration of the loaded calibration file `config`,

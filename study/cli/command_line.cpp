@@ -421,7 +421,7 @@ int calibrate_command(const Arguments& args) {
       spdlog::debug("answer: {}", line);
     }
     if (const int signal = campaign::stop_signal()) return 128 + signal;
-    return outcome.failed > 0 ? kRunFailed : report;
+    return outcome.failed > 0 || !outcome.missed_fitted_rows.empty() ? kRunFailed : report;
   });
 }
 
@@ -536,7 +536,7 @@ int run_validation_cases(const std::vector<const validation::ValidationCase*>& c
     std::cout << fmt::format(
         "; comparisons with published results: {} agree, {} differ{}", compared.agree,
         compared.differ,
-        size == validation::Size::full ? "" : " (at reduced size, on a coarser powder)");
+        size == validation::Size::full ? "" : " (at reduced size: smaller beds and containers)");
   }
   std::cout << '\n';
   return all_passed ? kSuccess : kRunFailed;

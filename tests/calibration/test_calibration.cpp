@@ -162,6 +162,26 @@ TEST_F(Calibration, RecoversTheAbsorptivityTheProgramUsedAndPredictsAHeldOutRow)
   }
 }
 
+TEST_F(Calibration, AFittedRowTheFittedModelMissesFailsTheCalibration) {
+  // Three times the energy at 250 W that the absorptivity giving 150 W's would absorb: no
+  // absorptivity in [0.2, 0.8] meets both rows, so the fit holds at neither and says so.
+  const double at150 = truth("150 W");
+  const double contradictory = 3.0 * at150 * 250.0 / 150.0;
+  const fs::path file =
+      write("calibrate.toml", absorptivity_calibration(at150, contradictory, at150 * 200 / 150));
+  const auto run =
+      run_dmls("--threads 2 calibrate " + file.string() + " -o " + out().string(), folder_);
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_NE(run.out.find("the fitted model does not reproduce rows 1, 2 it was fitted to"),
+            std::string::npos)
+      << run.out;
+  const nlohmann::json record = read_json(out() / "calibration.json");
+  for (const nlohmann::json& row : record.at("observations")) {
+    if (row.at("held_out").get<bool>()) continue;
+    EXPECT_FALSE(row.at("verification").at("reproduced").get<bool>()) << row.dump();
+  }
+}
+
 TEST_F(Calibration, MistakesAreRefusedAtTheirLineBeforeAnythingIsWritten) {
   const std::string base = tiny_input("") + R"(
 [calibration]
