@@ -55,6 +55,8 @@ add_library(dmls_study STATIC
   validation/impact_cases.cpp
   validation/beverloo_case.cpp
   validation/hopper_case.cpp
+  validation/hopper_experiment.cpp
+  validation/hopper_pyramid_case.cpp
   validation/conservation_case.cpp
   validation/energy_balance_case.cpp
   validation/discharge_experiment.cpp

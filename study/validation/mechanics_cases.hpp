@@ -12,6 +12,7 @@ ValidationReport energy_conservation_case(Size size);
 ValidationReport packing_case(Size size);
 ValidationReport beverloo_case(Size size);
 ValidationReport hopper_case(Size size);
+ValidationReport hopper_pyramid_case(Size size);
 ValidationReport repose_case(Size size);
 
 }  // namespace dmls::validation

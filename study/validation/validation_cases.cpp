@@ -41,8 +41,13 @@ const std::vector<ValidationCase>& validation_cases() {
       {"beverloo", "silo discharge through three or more outlets against Beverloo's law",
        timed(beverloo_case)},
       {"hopper",
-       "the reference model's hopper: 14,000 glass beads discharged in 29.3 s, two moduli",
+       "the reference model's hopper read as a flat bin, the bead diameter fitted by Beverloo's "
+       "law: 14,000 glass beads discharged in 29.3 s, two moduli",
        timed(hopper_case)},
+      {"hopper-pyramid",
+       "the reference model's hopper in its own shape, a pyramid (a mesh wall), nothing fitted: "
+       "its discharge time against the experiment's 29.3 s",
+       timed(hopper_pyramid_case)},
       {"sphere-pair-conduction",
        "two touching spheres relax to their mean as exp(-t/tau), h from the contact lens",
        timed(sphere_pair_conduction_case)},

@@ -26,9 +26,9 @@ TEST_P(Validation, EveryRowWithinTolerance) {
 INSTANTIATE_TEST_SUITE_P(Cases, Validation,
                          ::testing::Values("restitution", "contact-duration", "oblique-impact",
                                            "energy-conservation", "packing", "repose", "hopper",
-                                           "sphere-pair-conduction", "slab-conduction",
-                                           "gas-gap-pair", "powder-conductivity", "energy-balance",
-                                           "rosenthal"),
+                                           "hopper-pyramid", "sphere-pair-conduction",
+                                           "slab-conduction", "gas-gap-pair", "powder-conductivity",
+                                           "energy-balance", "rosenthal"),
                          [](const auto& info) {
                            std::string name = info.param;
                            std::replace(name.begin(), name.end(), '-', '_');
