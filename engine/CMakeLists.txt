@@ -8,6 +8,7 @@ add_library(dmls_engine STATIC
   dem_system.cpp
   neighbor_list.cpp
   particles.cpp
+  thread_governor.cpp
   wall_contacts.cpp
 )
 target_include_directories(dmls_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -43,6 +43,7 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
       settings_(settings),
       neighbors_(make_neighbor_list(settings, particles_)),
       walls_(std::move(walls)) {
+  governor_ = ThreadGovernor(omp_get_max_threads());
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("time step must be positive");
   for (const std::int32_t m : particles_.material) require_material(m, "a particle");
   for (const Wall& wall : walls_) require_material(wall.material, "a wall");
@@ -75,6 +76,31 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
 
 void DemSystem::run(std::int64_t steps) {
   if (steps <= 0) return;
+  const int most = omp_get_max_threads();
+  const bool governed = settings_.adapt_threads && most > 1 &&
+                        steps >= ThreadGovernor::kFewestSteps &&
+                        static_cast<std::int64_t>(particles_.size()) >= kMinParallelLoop;
+  if (!governed) {
+    run_steps(steps);
+    return;
+  }
+  if (governor_.most() != most) governor_ = ThreadGovernor(most);
+  // The caller's thread count comes back however the run ends (a blow-up throws).
+  struct Restore {
+    int threads;
+    ~Restore() { omp_set_num_threads(threads); }
+  } restore{most};
+  while (steps > 0) {
+    const std::int64_t chunk = std::min(steps, governor_.chunk_steps());
+    omp_set_num_threads(governor_.threads());
+    const double start = omp_get_wtime();
+    run_steps(chunk);
+    governor_.record(chunk, omp_get_wtime() - start);
+    steps -= chunk;
+  }
+}
+
+void DemSystem::run_steps(std::int64_t steps) {
   // Between two steps of one run the second half kick of the first and the first half kick and
   // drift of the next are one pass over the particles (the forces are the same), and that pass
   // is made on each block of particles as soon as its forces are complete, while they are in

@@ -34,6 +34,7 @@
 #include "engine/thermal/conductance.hpp"
 #include "engine/thermal/heat_ledger.hpp"
 #include "engine/thermal/particle_heat.hpp"
+#include "engine/thread_governor.hpp"
 #include "engine/wall_contacts.hpp"
 #include "engine/wall_kernel.hpp"
 #include "engine/walls/wall.hpp"
@@ -69,6 +70,10 @@ struct DemSettings {
   ConductanceSettings conductance;
   /// Threshold of Particles::time_sintering; NaN: each material's solidus (as ThermalSettings).
   double sintering_temperature = std::numeric_limits<double>::quiet_NaN();
+  /// Runs of kFewestSteps or more advance in timed chunks whose thread count a ThreadGovernor
+  /// chooses (one thread when the team is slower, on a busy machine); off, every step uses
+  /// omp_get_max_threads(). Only the time taken depends on it.
+  bool adapt_threads = true;
 };
 
 /// Thrown when a simulation becomes invalid (NaN, runaway speed, excessive overlap).
@@ -108,7 +113,7 @@ class DemSystem {
   /// books, the other particles' contact histories kept. Throws std::invalid_argument when the
   /// flags do not match the particles.
   void remove_particles(const std::vector<bool>& leaving);
-  /// Advances `steps` time steps.
+  /// Advances `steps` time steps (in chunks on the governor's thread count, DemSettings).
   void run(std::int64_t steps);
   void step();
 
@@ -158,6 +163,8 @@ class DemSystem {
   /// drift too); checks the state is sane (finite, below the speed limit, overlaps below the
   /// guard) and returns the lists' state after the drift.
   ListState finish_step(ListState lists, bool and_next);
+  /// `steps` steps on omp_get_max_threads() threads.
+  void run_steps(std::int64_t steps);
   /// Second half kick of particles [begin, end) (and, with `conduct`, the enthalpy step); with
   /// `and_next` the next step's first half kick and drift. A particle not finite or too fast is
   /// left as it is and noted in `check`.
@@ -235,6 +242,7 @@ class DemSystem {
   BlockQueue pair_blocks_;
   static constexpr std::size_t kIntegrationBlock = 512;
   BlockQueue integration_blocks_;  ///< the first half kick and drift of a run's first step
+  ThreadGovernor governor_{1};
   static constexpr std::size_t kGatherBlock = 512;
   BlockQueue gather_blocks_;  ///< the gather, the walls and the integration of the other steps
   std::vector<Wall> walls_;

@@ -9,6 +9,7 @@ set(DMLS_TEST_ENVIRONMENT ENVIRONMENT OMP_NUM_THREADS=1)
 add_executable(dmls_engine_tests
   engine/test_contact_time_scales.cpp
   engine/test_dem_system.cpp
+  engine/test_thread_governor.cpp
   engine/test_neighbor_list.cpp
   engine/test_block_queue.cpp
   engine/test_wall_contacts.cpp

@@ -68,6 +68,23 @@ TEST(DemSystem, TrajectoriesAreBitIdenticalForAnyThreadCount) {
   expect_identical(positions);
 }
 
+TEST(DemSystem, TheThreadGovernorChangesTheTimeNotTheTrajectory) {
+  // A governed run advances in timed chunks on the governor's thread count; the same run in one
+  // piece on the full team gives the same positions, bit for bit.
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  std::vector<std::vector<Vec3>> positions;
+  for (const bool adapt : {false, true}) {
+    DemSettings settings = settling_settings();
+    settings.adapt_threads = adapt;
+    DemSystem system = falling_bed(settings);
+    system.run(600);  // the governor's choice depends on the machine's load: not tested here
+    positions.push_back(system.particles().position);
+  }
+  omp_set_num_threads(before);
+  expect_identical(positions);
+}
+
 TEST(DemSystem, TheNearSkinChangesTheCostNotTheTrajectory) {
   // The near list only drops pairs that do not touch, and carries the history of the others, so
   // trajectories are bit-identical whatever its skin; a small one is re-selected often.
