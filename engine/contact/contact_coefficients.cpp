@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/contact_time_scales.hpp"
+
 namespace dmls::engine {
 
 double damping_ratio(double restitution) {
@@ -16,10 +18,6 @@ double damping_ratio(double restitution) {
 
 namespace {
 
-double inverse_modulus_term(double youngs, double poisson) {
-  return (1.0 - poisson * poisson) / youngs;
-}
-
 double inverse_shear_term(double youngs, double poisson) {
   return 2.0 * (2.0 - poisson) * (1.0 + poisson) / youngs;
 }
@@ -27,13 +25,13 @@ double inverse_shear_term(double youngs, double poisson) {
 ContactCoefficients pair_coefficients(const Material& a, const Material& b,
                                       const ConductanceSettings& conductance) {
   ContactCoefficients c;
-  c.effective_modulus = 1.0 / (inverse_modulus_term(a.mechanics_youngs_modulus, a.poisson_ratio) +
-                               inverse_modulus_term(b.mechanics_youngs_modulus, b.poisson_ratio));
+  c.effective_modulus = effective_youngs_modulus(a.mechanics_youngs_modulus, a.poisson_ratio,
+                                                 b.mechanics_youngs_modulus, b.poisson_ratio);
   c.effective_shear_modulus =
       1.0 / (inverse_shear_term(a.mechanics_youngs_modulus, a.poisson_ratio) +
              inverse_shear_term(b.mechanics_youngs_modulus, b.poisson_ratio));
-  c.effective_true_modulus = 1.0 / (inverse_modulus_term(a.youngs_modulus, a.poisson_ratio) +
-                                    inverse_modulus_term(b.youngs_modulus, b.poisson_ratio));
+  c.effective_true_modulus = effective_youngs_modulus(a.youngs_modulus, a.poisson_ratio,
+                                                      b.youngs_modulus, b.poisson_ratio);
   c.tangential_damping_scale = std::sqrt(4.0 * c.effective_shear_modulus / c.effective_modulus);
   c.beta = damping_ratio(0.5 * (a.restitution + b.restitution));
   c.friction = 0.5 * (a.friction + b.friction);

@@ -112,6 +112,21 @@ std::vector<Factor> read_factors(const Config& c) {
   return factors;
 }
 
+void round_integer_factors(const std::vector<Factor>& factors, Eigen::MatrixXd& values) {
+  for (Eigen::Index j = 0; j < values.cols(); ++j) {
+    if (!factors[static_cast<std::size_t>(j)].integer) continue;
+    values.col(j) = values.col(j).array().round();
+  }
+}
+
+Eigen::MatrixXd factor_values(const std::vector<Factor>& factors, const Eigen::MatrixXd& cube) {
+  std::vector<optimizer::FactorBounds> bounds;
+  for (const Factor& f : factors) bounds.push_back({f.min, f.max, f.log_scale});
+  Eigen::MatrixXd values = optimizer::UnitCube(bounds).from_cube(cube);
+  round_integer_factors(factors, values);
+  return values;
+}
+
 Plan make_plan(const Config& c) {
   Plan plan;
   plan.name = c.optional_text("campaign.name")
@@ -120,15 +135,9 @@ Plan make_plan(const Config& c) {
   plan.factors = read_factors(c);
   if (plan.method == "list") {
     plan.values = read_points(c, plan.factors);
+    round_integer_factors(plan.factors, plan.values);
   } else {
-    std::vector<optimizer::FactorBounds> bounds;
-    for (const Factor& f : plan.factors) bounds.push_back({f.min, f.max, f.log_scale});
-    plan.values =
-        optimizer::UnitCube(bounds).from_cube(unit_design(c, plan.factors, plan.space_filling));
-  }
-  for (Eigen::Index j = 0; j < plan.values.cols(); ++j) {
-    if (!plan.factors[static_cast<std::size_t>(j)].integer) continue;
-    plan.values.col(j) = plan.values.col(j).array().round();
+    plan.values = factor_values(plan.factors, unit_design(c, plan.factors, plan.space_filling));
   }
   plan.origins.assign(static_cast<std::size_t>(plan.values.rows()), PointOrigin{});
   return plan;

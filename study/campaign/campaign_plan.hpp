@@ -58,6 +58,12 @@ std::vector<Factor> read_factors(const config::Config& config);
 /// be made (a sample count the method cannot produce, an unreadable points file, ...).
 Plan make_plan(const config::Config& config);
 
+/// Unit-cube points in the factors' units (log-scaled factors by ratio), integer factors rounded:
+/// the design's points, and the extra points of an extended design.
+Eigen::MatrixXd factor_values(const std::vector<Factor>& factors, const Eigen::MatrixXd& cube);
+/// Rounds the columns of integer factors to whole numbers.
+void round_integer_factors(const std::vector<Factor>& factors, Eigen::MatrixXd& values);
+
 /// The input of point `row`: the campaign's input with the factors set to the point's values.
 config::Config point_config(const config::Config& campaign, const Plan& plan, Eigen::Index row);
 

@@ -24,7 +24,6 @@
 #include "design/latin_hypercube.hpp"
 #include "design/maximin_latin_hypercube.hpp"
 #include "engine/dem_system.hpp"
-#include "optimizer/unit_cube.hpp"
 #include "simulation/run_simulation.hpp"
 
 namespace dmls::campaign {
@@ -64,23 +63,15 @@ std::optional<BedCost> try_probe(const config::Config& point, int threads) {
 Eigen::MatrixXd extra_points(const config::Config& c, const Plan& plan, Eigen::Index stored) {
   const Eigen::Index missing = plan.values.rows() - stored;
   if (plan.method == "sobol") return plan.values.bottomRows(missing);
-  std::vector<optimizer::FactorBounds> bounds;
-  for (const Factor& f : plan.factors) bounds.push_back({f.min, f.max, f.log_scale});
   const auto seed =
       static_cast<std::uint64_t>(c.integer("campaign.seed")) + static_cast<std::uint64_t>(stored);
-  Eigen::MatrixXd cube =
+  const Eigen::MatrixXd cube =
       missing == 1 ? Eigen::MatrixXd(design::random_latin_hypercube(
                          1, static_cast<int>(plan.factors.size()), seed))
                    : design::maximin_latin_hypercube(static_cast<int>(missing),
                                                      static_cast<int>(plan.factors.size()), seed)
                          .points;
-  Eigen::MatrixXd values = optimizer::UnitCube(bounds).from_cube(cube);
-  for (Eigen::Index j = 0; j < values.cols(); ++j) {
-    if (plan.factors[static_cast<std::size_t>(j)].integer) {
-      values.col(j) = values.col(j).array().round();
-    }
-  }
-  return values;
+  return factor_values(plan.factors, cube);
 }
 
 std::vector<std::string> factor_keys(const Plan& plan) {
