@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "reports/campaign_files.hpp"
-#include "reports/report.hpp"
 
 namespace dmls::reports {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "reports/campaign_files.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 
 namespace dmls::reports {
 

@@ -12,7 +12,7 @@
 #include "reports/answer.hpp"
 #include "reports/display_units.hpp"
 #include "reports/input_differences.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 #include "reports/shared_points.hpp"
 
 namespace dmls::reports {

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "reports/hdf5_file.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 #include "reports/text_file.hpp"
 
 namespace dmls::reports {

@@ -8,7 +8,7 @@
 #include "reports/campaign_comparison.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/input_differences.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 #include "reports/simulation_comparison.hpp"
 #include "reports/simulation_files.hpp"
 #include "reports/text_file.hpp"

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 
 namespace dmls::reports {
 

@@ -5,19 +5,13 @@
 // the files alone, so rebuilding gives the same report.html.
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "reports/gnuplot.hpp"
+#include "reports/report_error.hpp"
 
 namespace dmls::reports {
-
-/// The directory is not an output directory, or lacks a file the report needs.
-class ReportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct ReportOptions {
   std::string software_version;  ///< "dmls-study 0.1.0", shown in the report

@@ -7,7 +7,7 @@
 
 #include "cli/command_line.hpp"
 #include "reports/compare_report.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 #include "reports/text_file.hpp"
 
 namespace dmls::cli {

@@ -18,7 +18,7 @@
 #include "reports/compare_report.hpp"
 #include "reports/csv_reader.hpp"
 #include "reports/input_differences.hpp"
-#include "reports/report.hpp"
+#include "reports/report_error.hpp"
 #include "reports/shared_points.hpp"
 #include "reports/text_table.hpp"
 #include "store/hdf5_writer.hpp"
