@@ -85,6 +85,7 @@ cmake_dependent_option(DMLS_MPI "Run campaigns over MPI ranks (needs MPI's C bin
 
 add_subdirectory(engine)
 add_subdirectory(optimizer)
+add_subdirectory(csv)
 add_subdirectory(reports)
 add_subdirectory(study)
 

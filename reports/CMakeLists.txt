@@ -1,6 +1,7 @@
-# What the user looks at: CSV tables, plots, the HTML report and ParaView files.
+# What the user looks at: plots, the HTML report, ParaView files and the tables in display units.
 # Reads results (CSV, JSON, HDF5, the campaign file); never runs simulations, never links the
-# engine, the study layer or the optimizer. gnuplot is found and run at run time.
+# engine, the study layer or the optimizer: of ours only csv/ (dmls_csv, the CSV writer and reader
+# it shares with the campaign store). gnuplot is found and run at run time.
 add_library(dmls_reports STATIC
   base64.cpp
   analysis_files.cpp
@@ -12,8 +13,6 @@ add_library(dmls_reports STATIC
   campaign_report.cpp
   compare_report.cpp
   comparison.cpp
-  csv_reader.cpp
-  csv_table.cpp
   display_tables.cpp
   display_units.cpp
   gnuplot.cpp
@@ -31,12 +30,11 @@ add_library(dmls_reports STATIC
   simulation_plots.cpp
   simulation_report.cpp
   snapshot_reader.cpp
-  text_file.cpp
   text_table.cpp
   vtk_polydata.cpp
   zero_contour.cpp
 )
 target_include_directories(dmls_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dmls_reports
-  PUBLIC fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC dmls_csv fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE dmls_warnings hdf5::hdf5 tomlplusplus::tomlplusplus)

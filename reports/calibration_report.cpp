@@ -7,12 +7,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
+#include "csv/text_file.hpp"
 #include "reports/display_units.hpp"
 #include "reports/html_page.hpp"
 #include "reports/plot.hpp"
 #include "reports/plot_section.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -47,7 +47,7 @@ std::string shown(double value_si, const std::string& unit) {
 /// Each row's predicted and verified values against the measured one, in units of the row's
 /// uncertainty from the measurement: a row within ±2 is reproduced.
 Plot parity_plot(const json& record) {
-  CsvTable table({"row", "held_out", "predicted", "low", "high", "verified"});
+  csv::CsvTable table({"row", "held_out", "predicted", "low", "high", "verified"});
   for (const json& row : record.at("observations")) {
     const double u = row.at("uncertainty"), measured = row.at("measured");
     const double verified =
@@ -93,7 +93,7 @@ struct Draws {
 };
 
 Draws read_draws(const fs::path& directory, const json& record) {
-  const CsvFile csv = CsvFile::read(directory / "posterior.csv");
+  const csv::CsvFile draws = csv::CsvFile::read(directory / "posterior.csv");
   Draws d;
   for (const json& p : record.at("parameters")) {
     const std::string key = p.at("key");
@@ -101,7 +101,8 @@ Draws read_draws(const fs::path& directory, const json& record) {
     d.keys.push_back(key);
     d.labels.push_back(labelled(key, unit));
     std::vector<double> column;
-    for (std::size_t r = 0; r < csv.rows(); ++r) column.push_back(csv.number(r, key) * unit.scale);
+    for (std::size_t r = 0; r < draws.rows(); ++r)
+      column.push_back(draws.number(r, key) * unit.scale);
     d.columns.push_back(std::move(column));
   }
   return d;
@@ -129,7 +130,7 @@ Plot marginals_plot(const Draws& d) {
       const int bin = width > 0 ? std::min(kBins - 1, static_cast<int>((v - *low) / width)) : 0;
       counts[static_cast<std::size_t>(bin)] += 1.0;
     }
-    CsvTable table({"value", "density"});
+    csv::CsvTable table({"value", "density"});
     for (int b = 0; b < kBins; ++b) {
       const double n = static_cast<double>(d.columns[j].size());
       table.add_row({*low + (b + 0.5) * width,
@@ -157,11 +158,11 @@ Plot pairs_plot(const Draws& d) {
       "(calibration.json `posterior.correlation`).";
   plot.width = 330 * static_cast<int>(k - 1) + 80;
   plot.height = 300 * static_cast<int>(k - 1) + 60;
-  CsvTable table(d.keys);
+  csv::CsvTable table(d.keys);
   const std::size_t n = d.columns.front().size();
   const std::size_t every = std::max<std::size_t>(1, n / kPairDraws);
   for (std::size_t r = 0; r < n; r += every) {
-    std::vector<CsvCell> row;
+    std::vector<csv::CsvCell> row;
     for (std::size_t j = 0; j < k; ++j) row.emplace_back(d.columns[j][r]);
     table.add_row(std::move(row));
   }
@@ -259,7 +260,7 @@ ReportOutcome write_calibration_report(const fs::path& directory, const ReportOp
       "The design's and the verification's own reports: design/report.html, "
       "verification/report.html.");
   outcome.html = directory / "report.html";
-  write_text_atomically(outcome.html, page.html());
+  csv::write_text_atomically(outcome.html, page.html());
   return outcome;
 }
 

@@ -358,11 +358,11 @@ std::string point_ids(const SharedPoint& p) {
                                    : fmt::format("{} / {}", p.first_id, p.second_id);
 }
 
-std::optional<CsvFile> points_table(const CampaignFiles& files) {
+std::optional<csv::CsvFile> points_table(const CampaignFiles& files) {
   const fs::path file = files.directory / "points.csv";
   if (!fs::exists(file)) return std::nullopt;
   try {
-    return CsvFile::read(file);
+    return csv::CsvFile::read(file);
   } catch (const std::runtime_error& unreadable) {
     throw ReportError(unreadable.what());
   }
@@ -387,8 +387,8 @@ ComparisonSection shared_points_section(const CampaignFiles& first, const Campai
         "the campaigns vary different factors, so no point of one is a point of the other"});
     return section;
   }
-  const std::optional<CsvFile> points_a = points_table(first);
-  const std::optional<CsvFile> points_b = points_table(second);
+  const std::optional<csv::CsvFile> points_a = points_table(first);
+  const std::optional<csv::CsvFile> points_b = points_table(second);
   if (!points_a || !points_b) {
     section.blocks.push_back(ComparisonNotice{fmt::format(
         "{} has no points.csv (a store written before it): the responses are not compared",

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
+#include "csv/text_file.hpp"
 #include "reports/hdf5_file.hpp"
 #include "reports/report_error.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -34,7 +34,7 @@ CampaignIntent intent_of(const std::string& text, const fs::path& file) {
   return intent;
 }
 
-std::vector<std::string> response_columns(const CsvFile& results) {
+std::vector<std::string> response_columns(const csv::CsvFile& results) {
   const auto& header = results.header();
   const auto status = std::find(header.begin(), header.end(), "status");
   if (status == header.end()) throw ReportError("results.csv has no status column");
@@ -61,11 +61,11 @@ std::vector<std::string> response_units(const fs::path& file,
   return units;
 }
 
-CsvFile required_csv(const fs::path& file) {
+csv::CsvFile required_csv(const fs::path& file) {
   if (!fs::exists(file)) {
     throw ReportError(fmt::format("{}: missing; the campaign store is incomplete", file.string()));
   }
-  return CsvFile::read(file);
+  return csv::CsvFile::read(file);
 }
 
 }  // namespace
@@ -91,7 +91,7 @@ int CampaignFiles::round(std::size_t row) const {
 std::optional<nlohmann::json> optional_json(const fs::path& file) {
   if (!fs::exists(file)) return std::nullopt;
   try {
-    return nlohmann::json::parse(read_text(file));
+    return nlohmann::json::parse(csv::read_text(file));
   } catch (const nlohmann::json::exception& malformed) {
     throw ReportError(fmt::format("{}: not JSON: {}", file.string(), malformed.what()));
   }
@@ -118,7 +118,7 @@ CampaignFiles read_campaign_files(const fs::path& directory) {
     throw ReportError(
         fmt::format("{}: malformed manifest.json: {}", directory.string(), malformed.what()));
   }
-  files.campaign_file = read_text(directory / "campaign.toml");
+  files.campaign_file = csv::read_text(directory / "campaign.toml");
   files.intent = intent_of(files.campaign_file, directory / "campaign.toml");
   files.design = required_csv(directory / "design.csv");
   files.results = required_csv(directory / "results.csv");

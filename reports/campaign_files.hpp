@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 #include "reports/display_units.hpp"
 
 namespace dmls::reports {
@@ -38,8 +38,8 @@ struct CampaignFiles {
   std::vector<CampaignFactor> factors;
   std::string campaign_file;  ///< the text of campaign.toml
   CampaignIntent intent;
-  CsvFile design;
-  CsvFile results;
+  csv::CsvFile design;
+  csv::CsvFile results;
   std::vector<std::string> responses;       ///< the response columns of results.csv
   std::vector<std::string> response_units;  ///< SI, from campaign.h5 ("" when unknown)
   std::size_t design_points = 0;            ///< ids 1 to design_points; added points follow

@@ -125,10 +125,10 @@ PlotData points_data(const CampaignFiles& files) {
   std::vector<std::string> header{"id", "kind"};
   for (const CampaignFactor& f : files.factors) header.push_back(f.key);
   for (const std::string& r : files.responses) header.push_back(r);
-  CsvTable table(header);
+  csv::CsvTable table(header);
   for (const std::size_t row : files.done_rows()) {
-    std::vector<CsvCell> cells{static_cast<long long>(files.results.number(row, "id")),
-                               files.kind(row)};
+    std::vector<csv::CsvCell> cells{static_cast<long long>(files.results.number(row, "id")),
+                                    files.kind(row)};
     for (std::size_t j = 0; j < files.factors.size(); ++j) {
       cells.push_back(files.results.number(row, files.factors[j].key) * files.factor_unit(j).scale);
     }
@@ -228,16 +228,16 @@ Plot response_factor_plot(const CampaignFiles& files, std::size_t response) {
 }
 
 Plot point_temperatures_plot(const CampaignFiles& files, const std::vector<ChosenPoint>& chosen) {
-  CsvTable table({"point", "time_ms", "mean_temperature_K"});
+  csv::CsvTable table({"point", "time_ms", "mean_temperature_K"});
   std::vector<int> ids;
   for (const std::size_t row : files.done_rows()) {
     const int id = static_cast<int>(files.results.number(row, "id"));
     const fs::path series = files.point_directory(id) / "timeseries.csv";
     if (!fs::exists(series)) continue;
-    const CsvFile csv = CsvFile::read(series);
-    for (const std::size_t r : thermal_rows(csv)) {
-      table.add_row({static_cast<long long>(id), csv.number(r, "time") * 1e3,
-                     csv.number(r, "mean_temperature")});
+    const csv::CsvFile history = csv::CsvFile::read(series);
+    for (const std::size_t r : thermal_rows(history)) {
+      table.add_row({static_cast<long long>(id), history.number(r, "time") * 1e3,
+                     history.number(r, "mean_temperature")});
     }
     ids.push_back(id);
   }
@@ -332,7 +332,7 @@ Plot objective_history_plot(const CampaignFiles& files, std::size_t objective, b
                             const std::vector<OptimumConstraint>& constraints) {
   const std::string& name = files.responses[objective];
   const double scale = files.response_unit(objective).scale;
-  CsvTable table({"run", "id", "kind", "stage", name, "feasible", "best_so_far"});
+  csv::CsvTable table({"run", "id", "kind", "stage", name, "feasible", "best_so_far"});
   double best = kNaN;
   long long run = 0;
   for (const std::size_t row : files.done_rows()) {
@@ -431,7 +431,7 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
   const fs::path grid_file =
       analysis_file(files.directory, fmt::format("surrogate_grid_{}.csv", name));
   if (!fs::exists(grid_file)) return std::nullopt;
-  const CsvFile grid = CsvFile::read(grid_file);
+  const csv::CsvFile grid = csv::CsvFile::read(grid_file);
   const bool constrained = grid.header().size() == 5 && grid.header()[4] == "margin";
   if ((grid.header().size() != 4 && !constrained) || grid.rows() == 0) {
     throw std::runtime_error(fmt::format(
@@ -447,7 +447,7 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
   const double sr = files.response_unit(response).scale;
   std::size_t scan = 1;
   while (scan < grid.rows() && grid.number(scan, a) == grid.number(0, a)) ++scan;
-  CsvTable table({a, b, "mean", "sd", "margin"});
+  csv::CsvTable table({a, b, "mean", "sd", "margin"});
   double lowest = std::numeric_limits<double>::infinity();
   RangeClip clip(range);
   std::size_t excluded = 0;
@@ -495,7 +495,7 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
       gnuplot_quoted(a), gnuplot_quoted(b), lowest);
   const auto oa = optimum_value(optimum, a), ob = optimum_value(optimum, b);
   if (oa && ob) {
-    CsvTable best({a, b});
+    csv::CsvTable best({a, b});
     best.add_row({*oa * sa, *ob * sb});
     plot.data.push_back(plot_data("optimum_" + name + ".csv", best));
     markers += fmt::format(
@@ -531,10 +531,10 @@ std::optional<Plot> surrogate_map_plot(const CampaignFiles& files, std::size_t r
 
 /// Each point's mean over its replicates (points.csv) of two responses, with the point's kind.
 PlotData point_means_data(const CampaignFiles& files, std::size_t x, std::size_t y) {
-  const CsvFile means = CsvFile::read(files.directory / "points.csv");
+  const csv::CsvFile means = csv::CsvFile::read(files.directory / "points.csv");
   const std::string& xs = files.responses[x];
   const std::string& ys = files.responses[y];
-  CsvTable table({"kind", xs, ys});
+  csv::CsvTable table({"kind", xs, ys});
   for (std::size_t r = 0; r < means.rows(); ++r) {
     if (!(means.number(r, "n") > 0)) continue;
     table.add_row({means.text(r, "kind"),
@@ -550,7 +550,7 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
   const TradeOffRecord& trade = *optimum.trade_off;
   const fs::path front_file = analysis_file(files.directory, "pareto.csv");
   if (!fs::exists(front_file)) return std::nullopt;
-  const CsvFile front = CsvFile::read(front_file);
+  const csv::CsvFile front = csv::CsvFile::read(front_file);
   const auto objective =
       std::find(files.responses.begin(), files.responses.end(), optimum.objective);
   const auto traded = std::find(files.responses.begin(), files.responses.end(), trade.response);
@@ -560,7 +560,7 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
   const std::size_t ko = static_cast<std::size_t>(objective - files.responses.begin());
   const std::size_t kt = static_cast<std::size_t>(traded - files.responses.begin());
   const double so = files.response_unit(ko).scale, st = files.response_unit(kt).scale;
-  CsvTable table({trade.response, optimum.objective, "low", "high"});
+  csv::CsvTable table({trade.response, optimum.objective, "low", "high"});
   RangeClip clip(range);
   for (std::size_t r = 0; r < front.rows(); ++r) {
     const double mean = front.number(r, optimum.objective);
@@ -568,7 +568,7 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
     table.add_row({front.number(r, trade.response) * st, mean * so, clip(mean - band, false) * so,
                    clip(mean + band, false) * so});
   }
-  CsvTable chosen({trade.response, optimum.objective});
+  csv::CsvTable chosen({trade.response, optimum.objective});
   chosen.add_row({trade.at_optimum * st, optimum.objective_value * so});
 
   std::string limits, shading;
@@ -660,8 +660,8 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
     const std::string& key = files.factors[j].key;
     const fs::path file = analysis_file(files.directory, fmt::format("slice_{}_{}.csv", name, key));
     if (!fs::exists(file)) continue;
-    const CsvFile slice = CsvFile::read(file);
-    CsvTable table({key, "mean", "low", "high"});
+    const csv::CsvFile slice = csv::CsvFile::read(file);
+    csv::CsvTable table({key, "mean", "low", "high"});
     for (std::size_t r = 0; r < slice.rows(); ++r) {
       const double mean = slice.number(r, "mean"), sd = slice.number(r, "sd");
       table.add_row({slice.number(r, key) * files.factor_unit(j).scale, clip(mean) * sr,
@@ -685,7 +685,7 @@ std::optional<Plot> surrogate_slices_plot(const CampaignFiles& files, std::size_
   return plot;
 }
 
-std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile& effects,
+std::optional<Plot> main_effects_plot(const CampaignFiles& files, const csv::CsvFile& effects,
                                       std::size_t response) {
   const std::string& name = files.responses[response];
   const double sr = files.response_unit(response).scale;
@@ -701,7 +701,7 @@ std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile&
   std::size_t count = 0;
   for (std::size_t j = 0; j < files.factors.size(); ++j) {
     const std::string& key = files.factors[j].key;
-    CsvTable table({key, "mean"});
+    csv::CsvTable table({key, "mean"});
     for (std::size_t r = 0; r < effects.rows(); ++r) {
       if (effects.text(r, "response") != name || effects.text(r, "factor") != key) continue;
       table.add_row({effects.number(r, "value") * files.factor_unit(j).scale,
@@ -724,9 +724,9 @@ std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t resp
   const std::string& name = files.responses[response];
   const fs::path file = analysis_file(files.directory, fmt::format("loo_{}.csv", name));
   if (!fs::exists(file)) return std::nullopt;
-  const CsvFile loo = CsvFile::read(file);
+  const csv::CsvFile loo = csv::CsvFile::read(file);
   const double sr = files.response_unit(response).scale;
-  CsvTable table({"observed", "predicted", "two_sd"});
+  csv::CsvTable table({"observed", "predicted", "two_sd"});
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (std::size_t r = 0; r < loo.rows(); ++r) {
     const double observed = loo.number(r, "observed") * sr,
@@ -761,10 +761,10 @@ std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t resp
   return plot;
 }
 
-std::optional<Plot> sobol_plot(const CampaignFiles& files, const CsvFile& sensitivity,
+std::optional<Plot> sobol_plot(const CampaignFiles& files, const csv::CsvFile& sensitivity,
                                std::size_t response) {
   const std::string& name = files.responses[response];
-  CsvTable table(
+  csv::CsvTable table(
       {"index", "factor", "first", "first_low", "first_high", "total", "total_low", "total_high"});
   std::string tics;
   long long index = 0;

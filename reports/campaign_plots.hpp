@@ -54,10 +54,10 @@ std::optional<Plot> trade_off_plot(const CampaignFiles& files, const OptimumReco
 /// Leave-one-out predictions (±2σ) against the observed values, from loo_<response>.csv.
 std::optional<Plot> loo_parity_plot(const CampaignFiles& files, std::size_t response);
 /// Main-effect curves of one response (main_effects.csv), one panel per factor.
-std::optional<Plot> main_effects_plot(const CampaignFiles& files, const CsvFile& effects,
+std::optional<Plot> main_effects_plot(const CampaignFiles& files, const csv::CsvFile& effects,
                                       std::size_t response);
 /// First-order and total Sobol' indices with their intervals, from sensitivity.csv.
-std::optional<Plot> sobol_plot(const CampaignFiles& files, const CsvFile& sensitivity,
+std::optional<Plot> sobol_plot(const CampaignFiles& files, const csv::CsvFile& sensitivity,
                                std::size_t response);
 
 }  // namespace dmls::reports

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "csv/text_file.hpp"
 #include "reports/analysis_files.hpp"
 #include "reports/answer.hpp"
 #include "reports/campaign_files.hpp"
@@ -17,7 +18,6 @@
 #include "reports/plot_style.hpp"
 #include "reports/sha256.hpp"
 #include "reports/simulation_report.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -38,9 +38,10 @@ std::optional<std::size_t> response_index(const CampaignFiles& files, const std:
 }
 
 /// A store table's rows as display_rows gives them, a dash in an empty cell.
-std::vector<std::vector<std::string>> table_rows(const CampaignFiles& files, const CsvFile& csv,
+std::vector<std::vector<std::string>> table_rows(const CampaignFiles& files,
+                                                 const csv::CsvFile& table,
                                                  const std::vector<std::string>& columns) {
-  std::vector<std::vector<std::string>> rows = display_rows(files, csv, columns);
+  std::vector<std::vector<std::string>> rows = display_rows(files, table, columns);
   for (auto& row : rows) {
     for (std::string& cell : row) {
       if (cell.empty()) cell = "–";
@@ -450,13 +451,15 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
     }
   }
   const auto sensitivity_file = analysis_file(files.directory, "sensitivity.csv");
-  const std::optional<CsvFile> sensitivity =
-      fs::exists(sensitivity_file) ? std::optional<CsvFile>(CsvFile::read(sensitivity_file))
-                                   : std::nullopt;
+  const std::optional<csv::CsvFile> sensitivity =
+      fs::exists(sensitivity_file)
+          ? std::optional<csv::CsvFile>(csv::CsvFile::read(sensitivity_file))
+          : std::nullopt;
   if (surrogates) draw_surrogate_plots(files, folder, *surrogates, optimum, plots, notes);
   const auto effects_file = analysis_file(files.directory, "main_effects.csv");
-  const std::optional<CsvFile> effects =
-      fs::exists(effects_file) ? std::optional<CsvFile>(CsvFile::read(effects_file)) : std::nullopt;
+  const std::optional<csv::CsvFile> effects =
+      fs::exists(effects_file) ? std::optional<csv::CsvFile>(csv::CsvFile::read(effects_file))
+                               : std::nullopt;
   for (std::size_t k = 0; k < files.responses.size(); ++k) {
     if (!sensitivity) break;
     if (auto p = sobol_plot(files, *sensitivity, k)) plots.sensitivity.push_back(folder.draw(*p));
@@ -483,16 +486,16 @@ void add_sensitivity_table(HtmlPage& page, const CampaignFiles& files) {
     page.notice("No sensitivity analysis was made (sensitivity.csv is absent).");
     return;
   }
-  const CsvFile csv = CsvFile::read(file);
+  const csv::CsvFile indices = csv::CsvFile::read(file);
   std::vector<std::vector<std::string>> rows;
-  for (std::size_t r = 0; r < csv.rows(); ++r) {
-    rows.push_back(
-        {csv.text(r, "response"), csv.text(r, "factor"),
-         fmt::format("{} [{}, {}]", shown(csv.number(r, "first_order")),
-                     shown(csv.number(r, "first_order_low")),
-                     shown(csv.number(r, "first_order_high"))),
-         fmt::format("{} [{}, {}]", shown(csv.number(r, "total")),
-                     shown(csv.number(r, "total_low")), shown(csv.number(r, "total_high")))});
+  for (std::size_t r = 0; r < indices.rows(); ++r) {
+    rows.push_back({indices.text(r, "response"), indices.text(r, "factor"),
+                    fmt::format("{} [{}, {}]", shown(indices.number(r, "first_order")),
+                                shown(indices.number(r, "first_order_low")),
+                                shown(indices.number(r, "first_order_high"))),
+                    fmt::format("{} [{}, {}]", shown(indices.number(r, "total")),
+                                shown(indices.number(r, "total_low")),
+                                shown(indices.number(r, "total_high")))});
   }
   page.table({"response", "factor", "first order [interval]", "total [interval]"}, rows);
 }
@@ -557,7 +560,7 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   }
   if (files.intent.html) {
     outcome.html = directory / "report.html";
-    write_text_atomically(outcome.html, page.html());
+    csv::write_text_atomically(outcome.html, page.html());
   }
   return outcome;
 }

@@ -5,13 +5,13 @@
 #include <optional>
 #include <string>
 
+#include "csv/text_file.hpp"
 #include "reports/campaign_comparison.hpp"
 #include "reports/campaign_files.hpp"
 #include "reports/input_differences.hpp"
 #include "reports/report_error.hpp"
 #include "reports/simulation_comparison.hpp"
 #include "reports/simulation_files.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -31,7 +31,7 @@ struct InputText {
 std::optional<InputText> simulation_input(const fs::path& directory) {
   const fs::path file = directory / kSimulationInput;
   if (!fs::exists(file)) return std::nullopt;
-  return InputText{read_text(file), file.string()};
+  return InputText{csv::read_text(file), file.string()};
 }
 
 ComparisonSection inputs_section(const std::optional<InputText>& first,

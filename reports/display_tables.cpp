@@ -3,8 +3,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "csv/csv_table.hpp"
 #include "reports/analysis_files.hpp"
-#include "reports/csv_table.hpp"
 
 namespace dmls::reports {
 
@@ -24,16 +24,17 @@ std::optional<DisplayUnit> column_unit(const CampaignFiles& files, const std::st
   return std::nullopt;
 }
 
-std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files, const CsvFile& csv,
+std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files,
+                                                   const csv::CsvFile& table,
                                                    const std::vector<std::string>& columns) {
   std::vector<std::optional<DisplayUnit>> units;
   for (const std::string& c : columns) units.push_back(column_unit(files, c));
   std::vector<std::vector<std::string>> rows;
-  for (std::size_t r = 0; r < csv.rows(); ++r) {
+  for (std::size_t r = 0; r < table.rows(); ++r) {
     std::vector<std::string> cells;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const std::string& text = csv.text(r, columns[c]);
-      const double number = csv.number(r, columns[c]);
+      const std::string& text = table.text(r, columns[c]);
+      const double number = table.number(r, columns[c]);
       if (text.empty() || text == "nan") {
         cells.emplace_back();
       } else if (units[c] && std::isfinite(number)) {
@@ -50,25 +51,25 @@ std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files, c
 void write_display_tables(const CampaignFiles& files) {
   const fs::path folder = files.directory / "tables";
   fs::create_directories(folder);
-  const auto write = [&](const CsvFile& csv, const std::string& name) {
+  const auto write = [&](const csv::CsvFile& stored, const std::string& name) {
     std::vector<std::string> header;
-    for (const std::string& c : csv.header()) {
+    for (const std::string& c : stored.header()) {
       const std::optional<DisplayUnit> unit = column_unit(files, c);
       header.push_back(unit && !unit->unit.empty() ? c + " [" + ascii_unit(*unit) + "]" : c);
     }
-    CsvTable table(header);
-    for (const std::vector<std::string>& row : display_rows(files, csv, csv.header())) {
-      table.add_row(std::vector<CsvCell>(row.begin(), row.end()));
+    csv::CsvTable table(header);
+    for (const std::vector<std::string>& row : display_rows(files, stored, stored.header())) {
+      table.add_row(std::vector<csv::CsvCell>(row.begin(), row.end()));
     }
     table.write(folder / name);
   };
   write(files.design, "design.csv");
   write(files.results, "results.csv");
   const fs::path points = files.directory / "points.csv";
-  if (fs::exists(points)) write(CsvFile::read(points), "points.csv");
+  if (fs::exists(points)) write(csv::CsvFile::read(points), "points.csv");
   const fs::path front = analysis_file(files.directory, "pareto.csv");
   if (fs::exists(front)) {
-    write(CsvFile::read(front), "pareto.csv");
+    write(csv::CsvFile::read(front), "pareto.csv");
   } else {
     fs::remove(folder / "pareto.csv");
   }

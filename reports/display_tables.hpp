@@ -21,7 +21,8 @@ std::optional<DisplayUnit> column_unit(const CampaignFiles& files, const std::st
 
 /// The cells of `columns` of `csv`: numbers of a column with a unit scaled to it and rounded to
 /// kTableDigits, other cells as stored, missing values ("" or nan) empty.
-std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files, const CsvFile& csv,
+std::vector<std::vector<std::string>> display_rows(const CampaignFiles& files,
+                                                   const csv::CsvFile& table,
                                                    const std::vector<std::string>& columns);
 
 /// Writes tables/design.csv, tables/results.csv and (when the store has them) tables/points.csv

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "csv/text_file.hpp"
 #include "reports/base64.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -104,7 +104,7 @@ void HtmlPage::preformatted(const std::string& text) {
 }
 
 void HtmlPage::figure(const std::filesystem::path& png, const std::string& caption) {
-  const std::string bytes = read_text(png);
+  const std::string bytes = csv::read_text(png);
   const std::string data =
       base64_encode({reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
   body_ += fmt::format(

@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
+#include "csv/text_file.hpp"
 #include "reports/simulation_files.hpp"
 #include "reports/snapshot_reader.hpp"
-#include "reports/text_file.hpp"
 #include "reports/vtk_polydata.hpp"
 
 namespace dmls::reports {
@@ -48,7 +48,7 @@ void write_walls(const BedGeometry& bed, const fs::path& file) {
   data.write(file);
 }
 
-void write_scan_path(const CsvFile& path, double z, const fs::path& file) {
+void write_scan_path(const csv::CsvFile& path, double z, const fs::path& file) {
   std::vector<std::array<double, 3>> points;
   std::vector<double> start, end;
   std::vector<std::int32_t> beam_on;
@@ -110,7 +110,7 @@ ParaviewExport export_paraview(const fs::path& simulation, const fs::path& folde
   for (const ScanPathFile& path : scan_path_files(simulation)) {
     const double z = summary.bed ? path.layer * summary.bed->layer_thickness : 0.0;
     const std::string name = fmt::format("scan_path_layer{}.vtp", path.layer);
-    write_scan_path(CsvFile::read(path.file), z, folder / name);
+    write_scan_path(csv::CsvFile::read(path.file), z, folder / name);
     exported.files.emplace_back(name);
   }
   return exported;

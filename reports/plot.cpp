@@ -4,8 +4,8 @@
 
 #include <sstream>
 
+#include "csv/text_file.hpp"
 #include "reports/gnuplot.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -58,10 +58,10 @@ PlotFolder PlotFolder::subfolder(const std::string& name) const {
 PlotOutcome PlotFolder::draw(const Plot& plot) const {
   PlotOutcome outcome{plot.name, plot.title, plot.caption, {}, plot.name + ".gp", false, {}};
   for (const PlotData& d : plot.data) {
-    write_text_atomically(folder_ / d.file, d.text);
+    csv::write_text_atomically(folder_ / d.file, d.text);
     outcome.data_files.push_back(d.file);
   }
-  write_text_atomically(folder_ / outcome.script, script_text(plot));
+  csv::write_text_atomically(folder_ / outcome.script, script_text(plot));
   for (const char* extension : {".png", ".svg"}) fs::remove(folder_ / (plot.name + extension));
   if (!gnuplot_.path) {
     outcome.problem = fmt::format("gnuplot was not found (looked for {}); {}", gnuplot_.looked_for,
@@ -86,13 +86,13 @@ PlotOutcome PlotFolder::draw(const Plot& plot) const {
   return outcome;
 }
 
-PlotData plot_data(std::string file, const CsvTable& table) {
+PlotData plot_data(std::string file, const csv::CsvTable& table) {
   std::ostringstream text;
   table.write(text);
   return {std::move(file), text.str()};
 }
 
-PlotData grid_plot_data(std::string file, const CsvTable& table, std::size_t scan) {
+PlotData grid_plot_data(std::string file, const csv::CsvTable& table, std::size_t scan) {
   std::string text = plot_data({}, table).text;
   std::string gridded;
   std::size_t line = 0;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_table.hpp"
+#include "csv/csv_table.hpp"
 #include "reports/gnuplot.hpp"
 
 namespace dmls::reports {
@@ -19,10 +19,10 @@ struct PlotData {
   std::string text;
 };
 
-PlotData plot_data(std::string file, const CsvTable& table);
+PlotData plot_data(std::string file, const csv::CsvTable& table);
 /// A table on a grid: a blank line after every `scan` rows, as gnuplot's surfaces and contours
 /// need (CSV readers skip blank lines).
-PlotData grid_plot_data(std::string file, const CsvTable& table, std::size_t scan);
+PlotData grid_plot_data(std::string file, const csv::CsvTable& table, std::size_t scan);
 
 struct Plot {
   std::string name;     ///< file stem: NAME.csv, NAME.gp, NAME.png, NAME.svg

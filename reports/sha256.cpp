@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "reports/text_file.hpp"
+#include "csv/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -75,7 +75,7 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_of_file(const std::filesystem::path& file) {
-  return sha256_hex(read_text(file));
+  return sha256_hex(csv::read_text(file));
 }
 
 }  // namespace dmls::reports

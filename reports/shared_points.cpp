@@ -14,7 +14,7 @@ bool same_setting(double a, double b) {
 
 }  // namespace
 
-std::vector<SharedPoint> shared_points(const CsvFile& first, const CsvFile& second,
+std::vector<SharedPoint> shared_points(const csv::CsvFile& first, const csv::CsvFile& second,
                                        const std::vector<std::string>& factors) {
   std::vector<SharedPoint> shared;
   std::vector<bool> taken(second.rows(), false);
@@ -41,8 +41,8 @@ NoiseVerdict noise_verdict(double difference, double first_se, double second_se)
                                                        : NoiseVerdict::within;
 }
 
-ResponsePair response_pair(const CsvFile& first, const CsvFile& second, const SharedPoint& point,
-                           const std::string& response) {
+ResponsePair response_pair(const csv::CsvFile& first, const csv::CsvFile& second,
+                           const SharedPoint& point, const std::string& response) {
   ResponsePair pair;
   pair.first_mean = first.number(point.first_row, response + "_mean");
   pair.first_sd = first.number(point.first_row, response + "_sd");

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 
 namespace dmls::reports {
 
@@ -31,7 +31,7 @@ struct SharedPoint {
 /// The rows of two points.csv tables (docs/campaigns.md) at the same setting of every factor in
 /// `factors` (within kSameSettingTolerance), in the order of the first; each row of either is
 /// used once. Rows with a factor that is not a number match nothing.
-std::vector<SharedPoint> shared_points(const CsvFile& first, const CsvFile& second,
+std::vector<SharedPoint> shared_points(const csv::CsvFile& first, const csv::CsvFile& second,
                                        const std::vector<std::string>& factors);
 
 /// Whether a difference stands out of the noise of the two means.
@@ -51,8 +51,8 @@ struct ResponsePair {
 };
 
 /// `response` at `point`: points.csv's <response>_mean, _sd and _se columns of each store.
-ResponsePair response_pair(const CsvFile& first, const CsvFile& second, const SharedPoint& point,
-                           const std::string& response);
+ResponsePair response_pair(const csv::CsvFile& first, const csv::CsvFile& second,
+                           const SharedPoint& point, const std::string& response);
 
 /// The verdict on a difference of two means with standard errors `first_se` and `second_se`.
 NoiseVerdict noise_verdict(double difference, double first_se, double second_se);

@@ -6,7 +6,7 @@
 #include <regex>
 #include <stdexcept>
 
-#include "reports/text_file.hpp"
+#include "csv/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -16,7 +16,7 @@ SimulationSummary read_summary(const fs::path& directory) {
   const fs::path file = directory / "summary.json";
   SimulationSummary summary;
   try {
-    summary.json = nlohmann::json::parse(read_text(file));
+    summary.json = nlohmann::json::parse(csv::read_text(file));
     if (const auto bed = summary.json.find("bed"); bed != summary.json.end()) {
       summary.bed = BedGeometry{bed->at("length"), bed->at("width"), bed->at("wall_height"),
                                 bed->at("layer_thickness")};

@@ -96,8 +96,8 @@ std::string fit_window(Plot& plot, const Window& w) {
                      w.y0, w.y1);
 }
 
-PlotData scan_path_data(const CsvFile& path) {
-  CsvTable table({"x_mm", "y_mm", "dx_mm", "dy_mm"});
+PlotData scan_path_data(const csv::CsvFile& path) {
+  csv::CsvTable table({"x_mm", "y_mm", "dx_mm", "dy_mm"});
   for (std::size_t r = 0; r < path.rows(); ++r) {
     if (path.number(r, "beam_on") != 1.0) continue;
     const double x0 = path.number(r, "x0") * kMillimetre, y0 = path.number(r, "y0") * kMillimetre;
@@ -109,7 +109,7 @@ PlotData scan_path_data(const CsvFile& path) {
 
 }  // namespace
 
-std::vector<std::size_t> thermal_rows(const CsvFile& timeseries) {
+std::vector<std::size_t> thermal_rows(const csv::CsvFile& timeseries) {
   std::vector<std::size_t> rows;
   for (std::size_t r = 0; r < timeseries.rows(); ++r) {
     if (thermal_stage(timeseries.text(r, "stage"))) rows.push_back(r);
@@ -121,8 +121,9 @@ std::vector<std::size_t> thermal_rows(const CsvFile& timeseries) {
   return rows;
 }
 
-Plot temperature_history_plot(const CsvFile& timeseries, const std::vector<StageSpan>& stages) {
-  CsvTable table({"time_ms", "stage", "mean_temperature_K", "scanned_mean_temperature_K"});
+Plot temperature_history_plot(const csv::CsvFile& timeseries,
+                              const std::vector<StageSpan>& stages) {
+  csv::CsvTable table({"time_ms", "stage", "mean_temperature_K", "scanned_mean_temperature_K"});
   const std::vector<std::size_t> rows = thermal_rows(timeseries);
   for (const std::size_t r : rows) {
     table.add_row({timeseries.number(r, "time") * kMillisecond, timeseries.text(r, "stage"),
@@ -153,13 +154,13 @@ Plot temperature_history_plot(const CsvFile& timeseries, const std::vector<Stage
 }
 
 Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
-                       const std::optional<CsvFile>& scan_path,
+                       const std::optional<csv::CsvFile>& scan_path,
                        const std::optional<ScanArea>& scan_area) {
   const bool temperature = field == BedField::temperature;
   const std::string name = temperature ? "bed_top_temperature" : "bed_top_heat_flow";
   const std::string value_column = temperature ? "temperature_K" : "heat_flow_W";
   const std::vector<double>& values = temperature ? frame.temperature : frame.heat_flow;
-  CsvTable table({"x_mm", "y_mm", "radius_mm", "z_mm", value_column});
+  csv::CsvTable table({"x_mm", "y_mm", "radius_mm", "z_mm", value_column});
   for (const std::size_t i :
        drawing_order(frame, [&](std::size_t k) { return frame.position[k][2]; })) {
     table.add_row({frame.position[i][0] * kMillimetre, frame.position[i][1] * kMillimetre,
@@ -238,7 +239,7 @@ Plot bed_section_plot(const ParticleFrame& frame) {
       hottest == frame.temperature.end()
           ? 0.0
           : frame.position[static_cast<std::size_t>(hottest - frame.temperature.begin())][1];
-  CsvTable table({"x_mm", "z_mm", "radius_mm", "y_mm", "temperature_K"});
+  csv::CsvTable table({"x_mm", "z_mm", "radius_mm", "y_mm", "temperature_K"});
   std::vector<std::size_t> shown;
   // Seen from y < section: the nearest particles (smallest y) are drawn last.
   for (const std::size_t i :

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 #include "reports/plot.hpp"
 #include "reports/simulation_files.hpp"
 #include "reports/snapshot_reader.hpp"
@@ -16,7 +16,7 @@ namespace dmls::reports {
 
 /// Mean temperature of the bed and of the scanned region against time, over the laser and hold
 /// stages (the whole run when it has none), each stage shaded and named.
-Plot temperature_history_plot(const CsvFile& timeseries, const std::vector<StageSpan>& stages);
+Plot temperature_history_plot(const csv::CsvFile& timeseries, const std::vector<StageSpan>& stages);
 
 enum class BedField { temperature, heat_flow };
 
@@ -24,7 +24,7 @@ enum class BedField { temperature, heat_flow };
 /// laser's path (beam on) drawn over them when `scan_path` is given, and the scan area as a
 /// dashed rectangle when `scan_area` is.
 Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
-                       const std::optional<CsvFile>& scan_path,
+                       const std::optional<csv::CsvFile>& scan_path,
                        const std::optional<ScanArea>& scan_area = std::nullopt);
 
 /// The particles within a slab through the hottest particle (normal to y, a largest particle
@@ -32,6 +32,6 @@ Plot bed_top_view_plot(const ParticleFrame& frame, BedField field,
 Plot bed_section_plot(const ParticleFrame& frame);
 
 /// The rows of a time series in its laser and hold stages, or all rows when there are none.
-std::vector<std::size_t> thermal_rows(const CsvFile& timeseries);
+std::vector<std::size_t> thermal_rows(const csv::CsvFile& timeseries);
 
 }  // namespace dmls::reports

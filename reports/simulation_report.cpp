@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
+#include "csv/text_file.hpp"
 #include "reports/html_page.hpp"
 #include "reports/plot_section.hpp"
 #include "reports/simulation_files.hpp"
 #include "reports/simulation_plots.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -101,8 +101,8 @@ std::vector<PlotOutcome> draw_simulation_plots(const fs::path& simulation, const
   std::vector<PlotOutcome> plots;
   const SimulationSummary summary = read_summary(simulation);
   if (fs::exists(simulation / "timeseries.csv")) {
-    plots.push_back(folder.draw(
-        temperature_history_plot(CsvFile::read(simulation / "timeseries.csv"), summary.stages)));
+    plots.push_back(folder.draw(temperature_history_plot(
+        csv::CsvFile::read(simulation / "timeseries.csv"), summary.stages)));
   } else {
     notes.push_back(
         fmt::format("{}: no timeseries.csv, so no temperature history", simulation.string()));
@@ -119,8 +119,8 @@ std::vector<PlotOutcome> draw_simulation_plots(const fs::path& simulation, const
   }
   const ParticleFrame frame = read_frame(simulation / "snapshots.h5", header->name);
   const std::vector<ScanPathFile> paths = scan_path_files(simulation);
-  std::optional<CsvFile> path;
-  if (!paths.empty()) path = CsvFile::read(paths.back().file);
+  std::optional<csv::CsvFile> path;
+  if (!paths.empty()) path = csv::CsvFile::read(paths.back().file);
   plots.push_back(
       folder.draw(bed_top_view_plot(frame, BedField::temperature, path, summary.scan_area)));
   plots.push_back(
@@ -163,7 +163,7 @@ ReportOutcome write_simulation_report(const fs::path& directory, const ReportOpt
   for (const PlotOutcome& p : plots) add_plot(page, p, folder.path(), "plots/");
   add_paraview_section(page, exported, "paraview/");
   outcome.html = directory / "report.html";
-  write_text_atomically(outcome.html, page.html());
+  csv::write_text_atomically(outcome.html, page.html());
   return outcome;
 }
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "csv/text_file.hpp"
 #include "reports/base64.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::reports {
 
@@ -145,7 +145,7 @@ std::string VtkPolyData::xml() const {
 }
 
 void VtkPolyData::write(const std::filesystem::path& file) const {
-  write_text_atomically(file, xml());
+  csv::write_text_atomically(file, xml());
 }
 
 void write_pvd(const std::filesystem::path& file, const std::vector<PvdEntry>& entries) {
@@ -157,7 +157,7 @@ void write_pvd(const std::filesystem::path& file, const std::vector<PvdEntry>& e
     text +=
         fmt::format("    <DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
   }
-  write_text_atomically(file, text + "  </Collection>\n</VTKFile>\n");
+  csv::write_text_atomically(file, text + "  </Collection>\n</VTKFile>\n");
 }
 
 }  // namespace dmls::reports

@@ -95,7 +95,8 @@ if(DMLS_MPI)
                                                INTERFACE DMLS_WITH_MPI=1)
 endif()
 target_link_libraries(dmls_study
-  PUBLIC dmls_engine dmls_optimizer dmls_design dmls_reports fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC dmls_engine dmls_optimizer dmls_design dmls_csv dmls_reports fmt::fmt
+         nlohmann_json::nlohmann_json
   PRIVATE dmls_warnings tomlplusplus::tomlplusplus PkgConfig::UDUNITS GSL::gsl
           hdf5::hdf5 spdlog::spdlog)
 

@@ -49,8 +49,8 @@ gtest_discover_tests(dmls_input_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 
 # Unit and property tests of the other libraries, and of the command line.
 add_executable(dmls_tests
-  reports/test_csv_reader.cpp
-  reports/test_csv_table.cpp
+  csv/test_csv_reader.cpp
+  csv/test_csv_table.cpp
   reports/test_encodings.cpp
   reports/test_html_page.cpp
   reports/test_plot_folder.cpp

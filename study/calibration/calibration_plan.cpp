@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "config/schema.hpp"
+#include "csv/csv_table.hpp"
 #include "design/maximin_latin_hypercube.hpp"
-#include "reports/csv_table.hpp"
 
 namespace dmls::calibration {
 
@@ -182,9 +182,9 @@ std::string campaign_text(const std::string& input_text, const CalibrationSettin
 
 void write_points(const CalibrationPlan& plan, const Eigen::MatrixXd& points,
                   const std::filesystem::path& file) {
-  reports::CsvTable table(plan.factors);
+  csv::CsvTable table(plan.factors);
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    std::vector<reports::CsvCell> row;
+    std::vector<csv::CsvCell> row;
     for (Eigen::Index j = 0; j < points.cols(); ++j) row.emplace_back(points(i, j));
     table.add_row(std::move(row));
   }

@@ -15,13 +15,13 @@
 #include "campaign/campaign_runner.hpp"
 #include "campaign/threaded_executor.hpp"
 #include "config/loader.hpp"
+#include "csv/csv_reader.hpp"
+#include "csv/csv_table.hpp"
+#include "csv/text_file.hpp"
 #include "optimizer/least_squares.hpp"
 #include "optimizer/mcmc.hpp"
 #include "optimizer/surrogate_json.hpp"
-#include "reports/csv_reader.hpp"
-#include "reports/csv_table.hpp"
 #include "reports/display_units.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::calibration {
 
@@ -57,7 +57,7 @@ config::Config phase_config(const config::Config& config, const std::string& inp
   write_points(plan, points, points_file);
   const std::string text =
       campaign_text(input_text, settings, plan, settings.name + "-" + name, points_file, fit);
-  reports::write_text_atomically(scratch / (name + ".toml"), text);
+  csv::write_text_atomically(scratch / (name + ".toml"), text);
   return config::parse_input(text, config.source_file());
 }
 
@@ -129,7 +129,7 @@ std::vector<Eigen::VectorXd> chain_starts(const CalibrationSettings& settings,
 /// The mean of each response at each verification point, from its store's points.csv.
 std::map<std::pair<std::size_t, std::string>, double> verified_means(const fs::path& store,
                                                                      std::size_t settings) {
-  const reports::CsvFile points = reports::CsvFile::read(store / "points.csv");
+  const csv::CsvFile points = csv::CsvFile::read(store / "points.csv");
   std::map<std::pair<std::size_t, std::string>, double> means;
   for (std::size_t r = 0; r < points.rows() && r < settings; ++r) {
     for (const std::string& column : points.header()) {
@@ -343,9 +343,9 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
   // posterior.csv: every kept draw, its chain, in SI.
   std::vector<std::string> header{"chain"};
   for (const Parameter& p : settings.parameters) header.push_back(p.key);
-  reports::CsvTable table(header);
+  csv::CsvTable table(header);
   for (Eigen::Index d = 0; d < draws; ++d) {
-    std::vector<reports::CsvCell> cells{
+    std::vector<csv::CsvCell> cells{
         static_cast<long long>(d / std::max(posterior.draws_per_chain, 1) + 1)};
     for (Eigen::Index j = 0; j < k; ++j) cells.emplace_back(posterior.samples(d, j));
     table.add_row(std::move(cells));
@@ -419,8 +419,7 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
         fmt::format("warning: a chain accepted only {:.0f} % of its moves", 100 * acceptance_low));
   }
   outcome.record["answer"] = lines;
-  reports::write_text_atomically(options.directory / "calibration.json",
-                                 outcome.record.dump(1) + "\n");
+  csv::write_text_atomically(options.directory / "calibration.json", outcome.record.dump(1) + "\n");
   return outcome;
 }
 

@@ -13,7 +13,7 @@
 #include "config/input_file.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 
 namespace dmls::calibration {
 
@@ -95,10 +95,10 @@ Observation observation(const config::Config& c, std::size_t i) {
 }
 
 /// One row of calibration.observations_file, checked as the loader checks an inline row.
-Observation file_row(const reports::CsvFile& csv, std::size_t r,
+Observation file_row(const csv::CsvFile& table, std::size_t r,
                      const std::set<std::string>& parameters) {
   const auto cell = [&](const char* column) {
-    return csv.has_column(column) ? csv.text(r, column) : std::string();
+    return table.has_column(column) ? table.text(r, column) : std::string();
   };
   Observation o;
   o.response = cell("response");
@@ -151,9 +151,9 @@ void read_observation_file(const config::Config& c, CalibrationSettings& s) {
   const auto refuse = [&](const std::string& message) {
     throw config::InputError({config::diagnostic_at(c, "calibration.observations_file", message)});
   };
-  std::optional<reports::CsvFile> csv;
+  std::optional<csv::CsvFile> table;
   try {
-    csv = reports::CsvFile::parse(
+    table = csv::CsvFile::parse(
         config::read_bounded(*file, config::kMaximumDataBytes,
                              config::diagnostic_at(c, "calibration.observations_file", "").where,
                              "calibration.observations_file"),
@@ -165,11 +165,11 @@ void read_observation_file(const config::Config& c, CalibrationSettings& s) {
   }
   std::set<std::string> parameters;
   for (const Parameter& p : s.parameters) parameters.insert(p.key);
-  for (std::size_t r = 0; r < csv->rows(); ++r) {
+  for (std::size_t r = 0; r < table->rows(); ++r) {
     const std::string where =
         fmt::format("{}:{}", std::filesystem::path(*file).filename().string(), r + 2);
     try {
-      Observation o = file_row(*csv, r, parameters);
+      Observation o = file_row(*table, r, parameters);
       o.row = s.observations.size() + 1;
       o.origin = where;
       s.observations.push_back(std::move(o));
@@ -177,7 +177,7 @@ void read_observation_file(const config::Config& c, CalibrationSettings& s) {
       refuse(fmt::format("{}: {}", where, wrong.what()));
     }
   }
-  if (csv->rows() == 0) refuse(fmt::format("{} holds no rows", *file));
+  if (table->rows() == 0) refuse(fmt::format("{} holds no rows", *file));
   if (std::none_of(s.observations.begin(), s.observations.end(),
                    [](const Observation& o) { return !o.held_out; })) {
     refuse("every observation is held out: nothing is left to fit the parameters to");

@@ -66,7 +66,7 @@ void write_analysis_file(const CampaignStore& store, const std::string& name,
   store.remove_file(name);
 }
 
-std::string csv_text(const reports::CsvTable& table) {
+std::string csv_text(const csv::CsvTable& table) {
   std::ostringstream text;
   table.write(text);
   return text.str();

@@ -51,13 +51,13 @@ std::optional<CampaignFront> campaign_front(const AnalysisSettings& settings, co
   header.insert(header.end(), {objective, objective + "_sd", trade.response, trade.response + "_sd",
                                "meets_trade_off_limits"});
   CampaignFront out;
-  out.table = reports::CsvTable(header);
+  out.table = csv::CsvTable(header);
   nlohmann::json pairs = nlohmann::json::array();
   for (const optimizer::FrontPoint& p : front) {
     const auto [mean, sd] = value_and_sd(fits, objective, problem.objective, p.point);
     const auto [trade_mean, trade_sd] =
         value_and_sd(fits, trade.response, problem.trade_off, p.point);
-    std::vector<reports::CsvCell> row;
+    std::vector<csv::CsvCell> row;
     for (Eigen::Index j = 0; j < p.point.size(); ++j) row.emplace_back(p.point(j));
     row.insert(row.end(), {mean, sd, trade_mean, trade_sd,
                            meets(settings.constraints, trade.response, trade_mean) ? 1.0 : 0.0});

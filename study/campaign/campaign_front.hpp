@@ -13,7 +13,7 @@
 #include "campaign/campaign_optimum.hpp"
 #include "campaign/campaign_plan.hpp"
 #include "campaign/response_models.hpp"
-#include "reports/csv_table.hpp"
+#include "csv/csv_table.hpp"
 
 namespace dmls::campaign {
 
@@ -22,7 +22,7 @@ struct CampaignFront {
   /// trade-off's value and sd (0 for a derived column), and whether the point meets the
   /// trade-off's own limits (1 or 0); SI units, from the objective's optimum to the trade-off's
   /// best.
-  reports::CsvTable table{std::vector<std::string>{}};
+  csv::CsvTable table{std::vector<std::string>{}};
   /// optimum.json's `trade_off`: the response, its unit and sense, its value at the optimum,
   /// and the front's points (objective, trade-off, the factors in SI).
   nlohmann::json record{};

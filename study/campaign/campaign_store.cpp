@@ -14,9 +14,9 @@
 #include "campaign/replicates.hpp"
 #include "campaign/response_selection.hpp"
 #include "campaign/responses.hpp"
+#include "csv/csv_table.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "reports/analysis_files.hpp"
-#include "reports/csv_table.hpp"
 #include "store/hdf5_writer.hpp"
 
 namespace dmls::campaign {
@@ -304,9 +304,9 @@ const PointRecord* find_record(const Records& records, const RecordKey& key) {
 
 /// The first columns of every table: id, the replicate (when `replicate` is set), kind and the
 /// factors of the point in row `row`.
-std::vector<reports::CsvCell> point_cells(const Plan& plan, Eigen::Index row,
-                                          std::optional<int> replicate = std::nullopt) {
-  std::vector<reports::CsvCell> cells;
+std::vector<csv::CsvCell> point_cells(const Plan& plan, Eigen::Index row,
+                                      std::optional<int> replicate = std::nullopt) {
+  std::vector<csv::CsvCell> cells;
   cells.emplace_back(static_cast<long long>(row + 1));
   if (replicate) cells.emplace_back(static_cast<long long>(*replicate));
   cells.emplace_back(to_string(plan.origins[static_cast<std::size_t>(row)].kind));
@@ -321,12 +321,12 @@ std::vector<std::string> point_header(const Plan& plan) {
 }
 
 /// design.csv: one row per point, with the derived columns.
-reports::CsvTable design_table(const Plan& plan, const config::Config& config) {
+csv::CsvTable design_table(const Plan& plan, const config::Config& config) {
   std::vector<std::string> header = point_header(plan);
   for (const auto& [name, value] : derived_columns(config)) header.push_back(name);
-  reports::CsvTable table(header);
+  csv::CsvTable table(header);
   for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
-    std::vector<reports::CsvCell> row = point_cells(plan, i);
+    std::vector<csv::CsvCell> row = point_cells(plan, i);
     for (const auto& [name, value] : derived_columns(point_config(config, plan, i))) {
       row.emplace_back(value);
     }
@@ -337,8 +337,8 @@ reports::CsvTable design_table(const Plan& plan, const config::Config& config) {
 
 /// results.csv: one row per simulation (point and replicate; the replicate column only when the
 /// campaign has replicates), pending ones included.
-reports::CsvTable results_table(const Plan& plan, const config::Config& config,
-                                const Records& records) {
+csv::CsvTable results_table(const Plan& plan, const config::Config& config,
+                            const Records& records) {
   const ResponseSelection selection = ResponseSelection::from_config(config);
   const int replicates = read_replicates(config).count;
   // The results repeat the derived columns among the responses, so they are listed once there.
@@ -348,10 +348,10 @@ reports::CsvTable results_table(const Plan& plan, const config::Config& config,
   for (const std::size_t k : selection.kept()) header.push_back(response_specs()[k].name);
   if (selection.has_thresholds()) header.push_back("thresholds");
   header.push_back("error");
-  reports::CsvTable table(header);
+  csv::CsvTable table(header);
   for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
     for (int replicate = 1; replicate <= replicates; ++replicate) {
-      std::vector<reports::CsvCell> row =
+      std::vector<csv::CsvCell> row =
           point_cells(plan, i, replicates > 1 ? std::optional<int>(replicate) : std::nullopt);
       const PointRecord* found = find_record(records, {static_cast<int>(i) + 1, replicate});
       row.push_back(found == nullptr ? "pending" : found->ok ? "done" : "failed");
@@ -369,8 +369,8 @@ reports::CsvTable results_table(const Plan& plan, const config::Config& config,
 
 /// points.csv: one row per point, the count of its successful replicates and, for every kept
 /// response, the mean, sample standard deviation and standard error over them.
-reports::CsvTable point_means_table(const Plan& plan, const config::Config& config,
-                                    const Records& records) {
+csv::CsvTable point_means_table(const Plan& plan, const config::Config& config,
+                                const Records& records) {
   const ResponseSelection selection = ResponseSelection::from_config(config);
   std::vector<std::string> header = point_header(plan);
   header.push_back("n");
@@ -379,12 +379,12 @@ reports::CsvTable point_means_table(const Plan& plan, const config::Config& conf
       header.push_back(response_specs()[k].name + "_" + statistic);
     }
   }
-  reports::CsvTable table(header);
+  csv::CsvTable table(header);
   std::vector<std::map<int, std::vector<double>>> values;
   for (const std::size_t k : selection.kept()) values.push_back(values_by_point(records, k));
   for (Eigen::Index i = 0; i < plan.values.rows(); ++i) {
     const int id = static_cast<int>(i) + 1;
-    std::vector<reports::CsvCell> row = point_cells(plan, i);
+    std::vector<csv::CsvCell> row = point_cells(plan, i);
     long long successful = 0;
     for (const auto& [key, record] : records) successful += key.point == id && record.ok ? 1 : 0;
     row.push_back(successful);

@@ -10,11 +10,10 @@
 namespace dmls::campaign {
 
 SensitivityTables sensitivity_tables(const ResponseFits& fits, unsigned long seed) {
-  SensitivityTables tables{
-      reports::CsvTable({"response", "factor", "first_order", "first_order_low", "first_order_high",
-                         "total", "total_low", "total_high"}),
-      reports::CsvTable({"response", "factor", "value", "mean"}),
-      {}};
+  SensitivityTables tables{csv::CsvTable({"response", "factor", "first_order", "first_order_low",
+                                          "first_order_high", "total", "total_low", "total_high"}),
+                           csv::CsvTable({"response", "factor", "value", "mean"}),
+                           {}};
   optimizer::SobolSettings settings;
   settings.seed = seed;
   for (const ResponseModel& m : fits.models) {

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "campaign/response_models.hpp"
-#include "reports/csv_table.hpp"
+#include "csv/csv_table.hpp"
 
 namespace dmls::campaign {
 
 struct SensitivityTables {
-  reports::CsvTable indices;
-  reports::CsvTable main_effects;
+  csv::CsvTable indices;
+  csv::CsvTable main_effects;
   /// Each response's total indices in factor order: which factors its map should show.
   std::map<std::string, std::vector<double>> total_indices{};
 };

@@ -30,19 +30,19 @@ Eigen::MatrixXd points_along(const optimizer::UnitCube& cube, const Eigen::Vecto
 
 /// The columns of `axes`, then mean and sd, one row per point, then the constraints' margin
 /// when there are constraints.
-reports::CsvTable prediction_table(const optimizer::Surrogate& model, const Eigen::MatrixXd& x,
-                                   const std::vector<Eigen::Index>& axes,
-                                   const std::vector<optimizer::Constraint>& constraints = {}) {
+csv::CsvTable prediction_table(const optimizer::Surrogate& model, const Eigen::MatrixXd& x,
+                               const std::vector<Eigen::Index>& axes,
+                               const std::vector<optimizer::Constraint>& constraints = {}) {
   const optimizer::FactorSpace& space = model.data().space();
   std::vector<std::string> header;
   for (const Eigen::Index j : axes) header.push_back(space.factor(j).name);
   header.insert(header.end(), {"mean", "sd"});
   if (!constraints.empty()) header.emplace_back("margin");
-  reports::CsvTable table(header);
+  csv::CsvTable table(header);
   const optimizer::Prediction p = model.predict(x);
   const Eigen::VectorXd sd = simulation_sd(p);
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
-    std::vector<reports::CsvCell> row;
+    std::vector<csv::CsvCell> row;
     for (const Eigen::Index j : axes) row.emplace_back(x(i, j));
     row.insert(row.end(), {p.mean(i), sd(i)});
     if (!constraints.empty()) {
@@ -53,9 +53,9 @@ reports::CsvTable prediction_table(const optimizer::Surrogate& model, const Eige
   return table;
 }
 
-reports::CsvTable loo_table(const optimizer::Surrogate& model) {
+csv::CsvTable loo_table(const optimizer::Surrogate& model) {
   const optimizer::Validation& loo = model.leave_one_out();
-  reports::CsvTable table({"observed", "predicted", "sd"});
+  csv::CsvTable table({"observed", "predicted", "sd"});
   for (Eigen::Index i = 0; i < loo.prediction.size(); ++i) {
     table.add_row({model.data().y()(i), loo.prediction(i), loo.sd(i)});
   }
@@ -64,8 +64,8 @@ reports::CsvTable loo_table(const optimizer::Surrogate& model) {
 
 /// The even steps and the held point itself: a kriging model can dip sharply between two steps
 /// at a data point, and the curve must pass through the optimum the plot marks.
-reports::CsvTable slice_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
-                              Eigen::Index factor) {
+csv::CsvTable slice_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
+                          Eigen::Index factor) {
   const auto& cube = model.data().space().cube();
   std::vector<double> along{cube.to_cube(held.transpose())(factor)};
   for (Eigen::Index i = 0; i < kSliceSteps; ++i) along.push_back(even_step(i, kSliceSteps));
@@ -78,9 +78,9 @@ reports::CsvTable slice_table(const optimizer::Surrogate& model, const Eigen::Ve
 
 /// Factor `axes[0]` in the outer loop, `axes[1]` in the inner, as docs/reports.md says; the
 /// constraints' margin last when there are constraints.
-reports::CsvTable grid_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
-                             const std::vector<Eigen::Index>& axes,
-                             const std::vector<optimizer::Constraint>& constraints) {
+csv::CsvTable grid_table(const optimizer::Surrogate& model, const Eigen::VectorXd& held,
+                         const std::vector<Eigen::Index>& axes,
+                         const std::vector<optimizer::Constraint>& constraints) {
   Eigen::MatrixXd steps(kGridSteps * kGridSteps, 2);
   for (Eigen::Index a = 0; a < kGridSteps; ++a) {
     for (Eigen::Index b = 0; b < kGridSteps; ++b) {

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "campaign/response_models.hpp"
-#include "reports/csv_table.hpp"
+#include "csv/csv_table.hpp"
 
 namespace dmls::campaign {
 
 struct SurrogateTable {
   std::string file{};  ///< name in the store
-  reports::CsvTable table{std::vector<std::string>{}};
+  csv::CsvTable table{std::vector<std::string>{}};
 };
 
 /// The centre of the unit cube in factor units (geometric on a log scale).

@@ -34,8 +34,8 @@
 #include "config/listing.hpp"
 #include "config/loader.hpp"
 #include "config/schema.hpp"
+#include "csv/text_file.hpp"
 #include "engine/dem_system.hpp"
-#include "reports/text_file.hpp"
 #include "simulation/plausibility.hpp"
 #include "simulation/process_config.hpp"
 #include "simulation/run_simulation.hpp"
@@ -174,7 +174,7 @@ class InputCopy {
     const std::filesystem::path copy = directory / "input.toml";
     // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
     if (std::filesystem::exists(copy) && std::filesystem::equivalent(input_, copy)) return;
-    reports::write_text_atomically(copy, text_);
+    csv::write_text_atomically(copy, text_);
   }
 
  private:

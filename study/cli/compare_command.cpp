@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "cli/command_line.hpp"
+#include "csv/text_file.hpp"
 #include "reports/compare_report.hpp"
 #include "reports/report_error.hpp"
-#include "reports/text_file.hpp"
 
 namespace dmls::cli {
 
@@ -24,7 +24,7 @@ int compare_command(const std::filesystem::path& first, const std::filesystem::p
   std::cout << reports::comparison_text(comparison) << std::flush;
   try {
     if (page.has_parent_path()) std::filesystem::create_directories(page.parent_path());
-    reports::write_text_atomically(page, reports::comparison_html(comparison));
+    csv::write_text_atomically(page, reports::comparison_html(comparison));
   } catch (const std::exception& unwritable) {
     std::cerr << fmt::format("dmls-study compare: error: {}\n", unwritable.what());
     return kRunFailed;

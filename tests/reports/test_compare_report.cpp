@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "campaign/tiny_campaign.hpp"
+#include "csv/csv_reader.hpp"
 #include "reports/compare_report.hpp"
-#include "reports/csv_reader.hpp"
 #include "reports/input_differences.hpp"
 #include "reports/report_error.hpp"
 #include "reports/shared_points.hpp"
@@ -125,11 +125,11 @@ TEST(InputDifferences, TextThatIsNotTomlIsAReportError) {
 // ---- shared points and the noise --------------------------------------------------------------
 
 TEST(SharedPoints, MatchWithinARelativeTolerance) {
-  const CsvFile a = CsvFile::parse(
+  const dmls::csv::CsvFile a = dmls::csv::CsvFile::parse(
       "id,laser.power,laser.hatch\n1,200,0.0001\n2,150,0.00008\n3,250,0.00012\n", "a");
   // B's point 1 is A's 2 to the last bits, its 2 is A's 1 shifted by 1e-6 (another setting), its
   // 3 is A's 1 exactly.
-  const CsvFile b = CsvFile::parse(
+  const dmls::csv::CsvFile b = dmls::csv::CsvFile::parse(
       "id,laser.power,laser.hatch\n1,150.00000000001,0.00008\n2,200.0002,0.0001\n3,200,0.0001\n",
       "b");
   const std::vector<SharedPoint> shared = shared_points(a, b, {"laser.power", "laser.hatch"});

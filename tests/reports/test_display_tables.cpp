@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 #include "reports/display_tables.hpp"
 #include "reports/display_units.hpp"
 
@@ -41,11 +41,11 @@ TEST(DisplayTables, CarryUnitsInTheHeadersAndValuesInThem) {
   files.directory = dir;
   files.factors = {{"laser.power", "W", 100, 300, false},
                    {"laser.hatch", "m", 6e-5, 1.6e-4, false}};
-  files.design = dmls::reports::CsvFile::parse(
+  files.design = dmls::csv::CsvFile::parse(
       "id,kind,laser.power,laser.hatch,energy_density\n"
       "1,design,187.12345678901234,0.00013619999999999999,13274100000.000002\n",
       "design.csv");
-  files.results = dmls::reports::CsvFile::parse(
+  files.results = dmls::csv::CsvFile::parse(
       "id,kind,laser.power,laser.hatch,status,energy_density,temperature_cv,error\n"
       "1,design,187.12345678901234,0.00013619999999999999,done,13274100000.000002,0.381322,\n"
       "2,design,250,0.0001,failed,,,\"bed, blown up\"\n",
@@ -53,14 +53,14 @@ TEST(DisplayTables, CarryUnitsInTheHeadersAndValuesInThem) {
   files.responses = {"energy_density", "temperature_cv"};
   files.response_units = {"J/m^3", "1"};
   dmls::reports::write_display_tables(files);
-  const auto design = dmls::reports::CsvFile::read(dir / "tables" / "design.csv");
+  const auto design = dmls::csv::CsvFile::read(dir / "tables" / "design.csv");
   EXPECT_EQ(design.header(),
             (std::vector<std::string>{"id", "kind", "laser.power [W]", "laser.hatch [mm]",
                                       "energy_density [J/mm^3]"}));
   EXPECT_EQ(design.text(0, "laser.hatch [mm]"), "0.1362");
   EXPECT_EQ(design.text(0, "laser.power [W]"), "187.12");
   EXPECT_EQ(design.text(0, "energy_density [J/mm^3]"), "13.274");
-  const auto results = dmls::reports::CsvFile::read(dir / "tables" / "results.csv");
+  const auto results = dmls::csv::CsvFile::read(dir / "tables" / "results.csv");
   EXPECT_EQ(results.text(0, "temperature_cv"), "0.38132");
   EXPECT_EQ(results.text(1, "temperature_cv"), "");
   EXPECT_EQ(results.text(1, "error"), "bed, blown up");

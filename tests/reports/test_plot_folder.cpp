@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "csv/text_file.hpp"
 #include "reports/gnuplot.hpp"
 #include "reports/plot.hpp"
-#include "reports/text_file.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ fs::path scratch(const std::string& name) {
 }
 
 Plot line_plot() {
-  dmls::reports::CsvTable table({"time_ms", "temperature_K"});
+  dmls::csv::CsvTable table({"time_ms", "temperature_K"});
   for (int i = 0; i < 5; ++i) table.add_row({i * 0.5, 300.0 + 10.0 * i});
   Plot plot;
   plot.name = "line";
@@ -46,8 +46,7 @@ TEST(PlotFolder, DrawsPngAndSvgBesideTheTableAndScript) {
     ASSERT_TRUE(fs::exists(dir / file)) << file;
     EXPECT_GT(fs::file_size(dir / file), 0u) << file;
   }
-  EXPECT_NE(dmls::reports::read_text(dir / "line.gp").find("Redo: gnuplot line.gp"),
-            std::string::npos);
+  EXPECT_NE(dmls::csv::read_text(dir / "line.gp").find("Redo: gnuplot line.gp"), std::string::npos);
   // The drawing is made under a temporary name and renamed: none is left behind ...
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".partial."), std::string::npos) << entry.path();
@@ -91,7 +90,7 @@ TEST(Gnuplot, TheEnvironmentVariableChoosesTheProgram) {
 }
 
 TEST(GridPlotData, SeparatesScansByBlankLines) {
-  dmls::reports::CsvTable table({"a", "b"});
+  dmls::csv::CsvTable table({"a", "b"});
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 3; ++j)
       table.add_row({static_cast<long long>(i), static_cast<long long>(j)});

@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "campaign/tiny_campaign.hpp"
-#include "reports/csv_reader.hpp"
+#include "csv/csv_reader.hpp"
 #include "reports/display_units.hpp"
 #include "reports/html_page.hpp"
 #include "support/executable.hpp"
@@ -214,7 +214,7 @@ TEST_F(ReportOfACampaign, TheReportOpensWithTheAnswer) {
 }
 
 TEST_F(ReportOfACampaign, TheTablesForPeopleCarryUnitsAndValuesInThem) {
-  using dmls::reports::CsvFile;
+  using dmls::csv::CsvFile;
   const CsvFile results = CsvFile::read(store() / "results.csv");
   const CsvFile shown = CsvFile::read(store() / "tables" / "results.csv");
   ASSERT_EQ(shown.rows(), results.rows());
@@ -268,8 +268,8 @@ TEST_F(ReportOfACampaign, TheChosenPointsParaviewFilesParse) {
 }
 
 TEST_F(ReportOfACampaign, TheHistoryNamesEachStageOfTheCampaign) {
-  const dmls::reports::CsvFile history =
-      dmls::reports::CsvFile::read(store() / "plots" / "objective_history.csv");
+  const dmls::csv::CsvFile history =
+      dmls::csv::CsvFile::read(store() / "plots" / "objective_history.csv");
   ASSERT_EQ(history.rows(), static_cast<std::size_t>(kVerificationPoint));
   EXPECT_EQ(history.text(0, "stage"), "design");
   EXPECT_EQ(history.text(kDesignAndRefinementPoints - 1, "stage"), "round 1");
@@ -279,9 +279,9 @@ TEST_F(ReportOfACampaign, TheHistoryNamesEachStageOfTheCampaign) {
 }
 
 TEST_F(ReportOfACampaign, TheBestSoFarCountsOnlyPointsThatMeetTheConstraints) {
-  const dmls::reports::CsvFile history =
-      dmls::reports::CsvFile::read(store() / "plots" / "objective_history.csv");
-  const dmls::reports::CsvFile results = dmls::reports::CsvFile::read(store() / "results.csv");
+  const dmls::csv::CsvFile history =
+      dmls::csv::CsvFile::read(store() / "plots" / "objective_history.csv");
+  const dmls::csv::CsvFile results = dmls::csv::CsvFile::read(store() / "results.csv");
   // The campaign's constraint, build_rate >= 50 mm^2/s, with its limit as the campaign converted
   // it: the optimum lies on it, and 50e-6 written here differs from 50 * 1e-6 in the last bit.
   const auto optimum = nlohmann::json::parse(slurp(store() / "optimum.json"));
@@ -304,7 +304,7 @@ TEST_F(ReportOfACampaign, TheBestSoFarCountsOnlyPointsThatMeetTheConstraints) {
 }
 
 /// The linear interpolation of column `y` at x = `at` along column `x` (sorted).
-double interpolated(const dmls::reports::CsvFile& table, const std::string& x, const std::string& y,
+double interpolated(const dmls::csv::CsvFile& table, const std::string& x, const std::string& y,
                     double at) {
   for (std::size_t r = 1; r < table.rows(); ++r) {
     const double x0 = table.number(r - 1, x), x1 = table.number(r, x);
@@ -317,7 +317,7 @@ double interpolated(const dmls::reports::CsvFile& table, const std::string& x, c
 }
 
 TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOptimum) {
-  using dmls::reports::CsvFile;
+  using dmls::csv::CsvFile;
   const CsvFile loo = CsvFile::read(store() / "analysis" / "loo_temperature_cv.csv");
   const CsvFile results = CsvFile::read(store() / "results.csv");
   ASSERT_EQ(loo.rows(), static_cast<std::size_t>(kDesignAndRefinementPoints));
@@ -357,7 +357,7 @@ TEST_F(ReportOfACampaign, TheSurrogatesTablesComeFromTheFitAndPassThroughTheOpti
 TEST_F(ReportOfACampaign, APredictionOutsideTheResponsesRangeIsDrawnAtTheBoundAndSaidSo) {
   // temperature_cv is at least 0 (surrogate.json's range); a grid whose mean dips below 0 over
   // a quarter of the map is drawn at 0 there, and the caption says so.
-  using dmls::reports::CsvFile;
+  using dmls::csv::CsvFile;
   const fs::path dir = copy_of_store("below_the_range");
   const auto surrogates = nlohmann::json::parse(slurp(dir / "surrogate.json"));
   bool found = false;

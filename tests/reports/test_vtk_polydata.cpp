@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "reports/text_file.hpp"
+#include "csv/text_file.hpp"
 #include "reports/vtk_polydata.hpp"
 #include "support/vtk_checks.hpp"
 
@@ -33,7 +33,7 @@ TEST(VtkPolyData, ArraysDecodeToTheValuesWritten) {
   data.add_point_array(vtk_array("id", std::vector<std::int64_t>{7, 8, 9}));
   data.add_point_array(vtk_array("velocity", std::vector<double>(9, -1.5), 3));
   data.write(dir / "p.vtp");
-  const std::string xml = dmls::reports::read_text(dir / "p.vtp");
+  const std::string xml = dmls::csv::read_text(dir / "p.vtp");
   EXPECT_EQ(dmls::testing::xml_count(xml, "NumberOfPoints"), 3u);
   EXPECT_EQ(dmls::testing::xml_count(xml, "NumberOfVerts"), 3u);
   bool saw_temperature = false, saw_time = false;
@@ -64,7 +64,7 @@ TEST(VtkPolyData, PolygonsAndLinesCountAsCells) {
   data.add_line({0, 2});
   data.add_cell_array(vtk_array("kind", std::vector<std::int32_t>{1, 2}));
   data.write(dir / "c.vtp");
-  const std::string xml = dmls::reports::read_text(dir / "c.vtp");
+  const std::string xml = dmls::csv::read_text(dir / "c.vtp");
   EXPECT_EQ(dmls::testing::xml_count(xml, "NumberOfPolys"), 1u);
   EXPECT_EQ(dmls::testing::xml_count(xml, "NumberOfLines"), 1u);
   EXPECT_EQ(xml.find("TimeValue"), std::string::npos) << "no time was set";
@@ -82,7 +82,7 @@ TEST(VtkPolyData, RefusesArraysOfTheWrongLength) {
 TEST(VtkPolyData, CollectionListsFilesWithTheirTimes) {
   const fs::path dir = scratch("pvd");
   dmls::reports::write_pvd(dir / "s.pvd", {{0.0, "a.vtp"}, {0.125, "b.vtp"}});
-  const std::string xml = dmls::reports::read_text(dir / "s.pvd");
+  const std::string xml = dmls::csv::read_text(dir / "s.pvd");
   EXPECT_NE(xml.find("timestep=\"0\" part=\"0\" file=\"a.vtp\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("timestep=\"0.125\" part=\"0\" file=\"b.vtp\""), std::string::npos) << xml;
 }

@@ -1,4 +1,4 @@
-// Tests of the CSV reader (reports/csv_reader.hpp): it reads back what CsvTable writes, quoted
+// Tests of the CSV reader (csv/csv_reader.hpp): it reads back what CsvTable writes, quoted
 // texts included; numbers by column name, NaN for text; and clear errors for a missing column or a
 // ragged row.
 
@@ -7,15 +7,15 @@
 #include <cmath>
 #include <sstream>
 
-#include "reports/csv_reader.hpp"
-#include "reports/csv_table.hpp"
+#include "csv/csv_reader.hpp"
+#include "csv/csv_table.hpp"
 
 namespace {
 
-using dmls::reports::CsvFile;
+using dmls::csv::CsvFile;
 
 TEST(CsvFile, ReadsBackWhatCsvTableWrites) {
-  dmls::reports::CsvTable table({"id", "status", "value", "error"});
+  dmls::csv::CsvTable table({"id", "status", "value", "error"});
   table.add_row({1LL, "done", 0.1, std::string()});
   table.add_row({2LL, "failed", NAN, "blew up, \"badly\"\non two lines"});
   std::ostringstream text;

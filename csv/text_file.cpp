@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -28,4 +28,4 @@ void write_text_atomically(const std::filesystem::path& file, const std::string&
   std::filesystem::rename(temporary, file);
 }
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv

@@ -1,4 +1,4 @@
-// Tests of the CSV writer (reports/csv_table.hpp): exact text, RFC 4180 quoting, numbers that read
+// Tests of the CSV writer (csv/csv_table.hpp): exact text, RFC 4180 quoting, numbers that read
 // back exactly and the atomic write to a file.
 
 #include <gtest/gtest.h>
@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "reports/csv_table.hpp"
+#include "csv/csv_table.hpp"
 
 namespace {
 
-using dmls::reports::csv_cell_text;
-using dmls::reports::CsvCell;
-using dmls::reports::CsvTable;
+using dmls::csv::csv_cell_text;
+using dmls::csv::CsvCell;
+using dmls::csv::CsvTable;
 
 std::string text_of(const CsvTable& table) {
   std::ostringstream out;

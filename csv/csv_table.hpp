@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 using CsvCell = std::variant<double, long long, std::string>;
 
@@ -38,4 +38,4 @@ class CsvTable {
 /// A cell as CSV text.
 std::string csv_cell_text(const CsvCell& cell);
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv

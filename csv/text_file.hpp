@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 /// Throws std::runtime_error naming the file when it cannot be read.
 std::string read_text(const std::filesystem::path& file);
@@ -13,4 +13,4 @@ std::string read_text(const std::filesystem::path& file);
 /// Throws std::runtime_error naming the file when it cannot be written.
 void write_text_atomically(const std::filesystem::path& file, const std::string& text);
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv

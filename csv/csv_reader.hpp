@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 class CsvFile {
  public:
@@ -33,4 +33,4 @@ class CsvFile {
   std::vector<std::vector<std::string>> rows_;
 };
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 namespace {
 
@@ -72,4 +72,4 @@ void CsvTable::write(const std::filesystem::path& file) const {
   std::filesystem::rename(temporary, file);
 }
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv

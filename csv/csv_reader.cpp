@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "reports/text_file.hpp"
+#include "csv/text_file.hpp"
 
-namespace dmls::reports {
+namespace dmls::csv {
 
 namespace {
 
@@ -107,4 +107,4 @@ std::vector<double> CsvFile::numbers(const std::string& name) const {
   return values;
 }
 
-}  // namespace dmls::reports
+}  // namespace dmls::csv
