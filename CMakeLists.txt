@@ -64,6 +64,19 @@ if(DMLS_FUZZ)
                          INTERFACE -include ${PROJECT_SOURCE_DIR}/tests/fuzz/toml_assert.hpp)
 endif()
 
+# A library's public headers: its folder, seen under the folder's name from a directory of the
+# build tree that holds only a link to it (build/include/dmls_engine/engine -> engine/), so that a
+# target sees the headers of the libraries it links and no others ("engine/vec3.hpp" through
+# dmls_engine; "reports/..." only through dmls_reports). scripts/check-layering.sh checks the
+# directions between the folders (docs/architecture.md).
+function(dmls_public_headers target folder)
+  get_filename_component(name "${folder}" NAME)
+  set(root "${PROJECT_BINARY_DIR}/include/${target}")
+  file(MAKE_DIRECTORY "${root}")
+  file(CREATE_LINK "${folder}" "${root}/${name}" SYMBOLIC)
+  target_include_directories(${target} PUBLIC "${root}")
+endfunction()
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)

@@ -7,5 +7,5 @@ add_library(dmls_csv STATIC
   csv_table.cpp
   text_file.cpp
 )
-target_include_directories(dmls_csv PUBLIC ${PROJECT_SOURCE_DIR})
+dmls_public_headers(dmls_csv ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dmls_csv PRIVATE fmt::fmt dmls_warnings)

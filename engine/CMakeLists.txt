@@ -10,7 +10,7 @@ add_library(dmls_engine STATIC
   particles.cpp
   wall_contacts.cpp
 )
-target_include_directories(dmls_engine PUBLIC ${PROJECT_SOURCE_DIR})
+dmls_public_headers(dmls_engine ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dmls_engine PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen
                                   PRIVATE dmls_warnings dmls_native GSL::gsl hdf5::hdf5 fmt::fmt)
 add_subdirectory(walls)

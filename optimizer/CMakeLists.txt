@@ -38,7 +38,7 @@ add_library(dmls_optimizer STATIC
   unit_cube.cpp
   validation.cpp
 )
-target_include_directories(dmls_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+dmls_public_headers(dmls_optimizer ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dmls_optimizer
   PUBLIC Eigen3::Eigen NLopt::nlopt nlohmann_json::nlohmann_json
   PRIVATE dmls_design GSL::gsl dmls_warnings)

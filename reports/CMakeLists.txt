@@ -34,7 +34,7 @@ add_library(dmls_reports STATIC
   vtk_polydata.cpp
   zero_contour.cpp
 )
-target_include_directories(dmls_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+dmls_public_headers(dmls_reports ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dmls_reports
   PUBLIC dmls_csv fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE dmls_warnings hdf5::hdf5 tomlplusplus::tomlplusplus)

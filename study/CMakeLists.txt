@@ -76,6 +76,8 @@ add_library(dmls_study STATIC
   validation/validation_file.cpp
   validation/zbs_correlation.cpp
 )
+# Its headers are named for their folder under study/ ("campaign/...", "config/..."): study/ holds
+# nothing else, so it is the include root itself.
 target_include_directories(dmls_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Campaigns over MPI ranks (docs/scaling.md): a library of its own, so that only these files see

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/laser/surface_beam.hpp"
-#include "tests/laser/beds.hpp"
+#include "laser/beds.hpp"
 
 namespace dmls::engine {
 namespace {

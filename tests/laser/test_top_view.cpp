@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "engine/laser/top_view.hpp"
-#include "tests/laser/beds.hpp"
+#include "laser/beds.hpp"
 
 namespace dmls::engine {
 namespace {

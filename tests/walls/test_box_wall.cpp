@@ -8,7 +8,7 @@
 #include <string>
 
 #include "engine/walls/box_wall.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "engine/walls/cylinder_wall.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

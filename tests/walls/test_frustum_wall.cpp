@@ -8,7 +8,7 @@
 
 #include "engine/walls/frustum_wall.hpp"
 #include "engine/walls/pyramid_hopper.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "engine/walls/rectangle_wall.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

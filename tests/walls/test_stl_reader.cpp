@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/walls/stl_reader.hpp"
-#include "tests/walls/mesh_shapes.hpp"
+#include "walls/mesh_shapes.hpp"
 
 namespace {
 

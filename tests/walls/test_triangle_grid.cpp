@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/walls/triangle_mesh.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 
 #include "engine/walls/plane_wall.hpp"
 #include "engine/walls/triangle_mesh.hpp"
-#include "tests/walls/mesh_shapes.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/mesh_shapes.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 

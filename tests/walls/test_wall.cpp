@@ -6,8 +6,8 @@
 #include <type_traits>
 
 #include "engine/walls/wall.hpp"
-#include "tests/walls/mesh_shapes.hpp"
-#include "tests/walls/touch_expectations.hpp"
+#include "walls/mesh_shapes.hpp"
+#include "walls/touch_expectations.hpp"
 
 namespace {
 
