@@ -41,6 +41,7 @@ add_library(dmls_study STATIC
   config/loader.cpp
   config/material_presets.cpp
   config/name_list.cpp
+  config/response_catalogue.cpp
   config/assignments.cpp
   config/schema.cpp
   config/units.cpp

@@ -9,8 +9,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "campaign/responses.hpp"
 #include "config/input_file.hpp"
+#include "config/response_catalogue.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"
 #include "csv/csv_reader.hpp"
@@ -84,7 +84,7 @@ Observation observation(const config::Config& c, std::size_t i) {
     o.value = c.real(key("ratio"));
     o.uncertainty = c.real(key("ratio_uncertainty"));
   } else {
-    o.unit = campaign::find_response(o.response)->unit;
+    o.unit = config::find_response(o.response)->unit;
     o.value = c.real(key("value"));
     o.uncertainty = c.real(key("uncertainty"));
   }
@@ -102,7 +102,7 @@ Observation file_row(const csv::CsvFile& table, std::size_t r,
   };
   Observation o;
   o.response = cell("response");
-  const campaign::ResponseSpec* response = campaign::find_response(o.response);
+  const config::ResponseSpec* response = config::find_response(o.response);
   if (response == nullptr) {
     throw std::invalid_argument(fmt::format("'{}' is not a response", o.response));
   }

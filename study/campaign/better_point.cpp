@@ -6,14 +6,15 @@
 #include <cmath>
 
 #include "campaign/point_means.hpp"
-#include "campaign/responses.hpp"
+#include "config/response_catalogue.hpp"
 
 namespace dmls::campaign {
 
 namespace {
 
 std::size_t index_of(const std::string& response) {
-  return static_cast<std::size_t>(find_response(response) - response_specs().data());
+  return static_cast<std::size_t>(config::find_response(response) -
+                                  config::response_specs().data());
 }
 
 ReplicateSpread spread_at(const std::map<int, std::vector<double>>& values, int id) {

@@ -10,9 +10,9 @@
 #include "campaign/campaign_front.hpp"
 #include "campaign/campaign_optimum.hpp"
 #include "campaign/refinement.hpp"
-#include "campaign/responses.hpp"
 #include "campaign/sensitivity_tables.hpp"
 #include "campaign/surrogate_tables.hpp"
+#include "config/response_catalogue.hpp"
 #include "optimizer/optimum_interval.hpp"
 #include "reports/analysis_files.hpp"
 #include "reports/answer.hpp"
@@ -37,7 +37,8 @@ std::optional<int> stored_verification(const Plan& plan, const Eigen::VectorXd& 
 }
 
 std::size_t objective_index(const AnalysisSettings& settings) {
-  return static_cast<std::size_t>(find_response(*settings.objective) - response_specs().data());
+  return static_cast<std::size_t>(config::find_response(*settings.objective) -
+                                  config::response_specs().data());
 }
 
 void refine(const config::Config& config, const AnalysisSettings& settings, Plan& plan,

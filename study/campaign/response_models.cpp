@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "campaign/point_means.hpp"
-#include "campaign/responses.hpp"
+#include "config/response_catalogue.hpp"
 #include "optimizer/polynomial_basis.hpp"
 
 namespace dmls::campaign {
@@ -29,7 +29,7 @@ std::optional<std::string> constant_response(const std::vector<PointSpread>& poi
   }
   constexpr double kConstant = 1e-9;
   if (high - low > kConstant * std::max(std::abs(low), std::abs(high))) return std::nullopt;
-  const ResponseSpec& spec = response_specs()[index];
+  const config::ResponseSpec& spec = config::response_specs()[index];
   return fmt::format(
       "constant: every point gives {:.6g}{} (within a part in 1e9), so there is "
       "no surface to fit",
@@ -37,9 +37,9 @@ std::optional<std::string> constant_response(const std::vector<PointSpread>& poi
 }
 
 std::size_t response_index(const std::string& name) {
-  const auto& specs = response_specs();
+  const auto& specs = config::response_specs();
   const auto it = std::find_if(specs.begin(), specs.end(),
-                               [&](const ResponseSpec& spec) { return spec.name == name; });
+                               [&](const config::ResponseSpec& spec) { return spec.name == name; });
   if (it == specs.end()) throw std::logic_error("no response " + name);
   return static_cast<std::size_t>(it - specs.begin());
 }
@@ -217,7 +217,7 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
   const std::vector<std::string> derived = derived_names(config, plan);
   std::vector<std::string> names = required;
   if (settings.responses.empty()) {
-    for (const ResponseSpec& spec : response_specs()) {
+    for (const config::ResponseSpec& spec : config::response_specs()) {
       if (spec.name != "wall_time" && !contains(derived, spec.name)) {
         if (!contains(names, spec.name)) names.push_back(spec.name);
       }
@@ -235,7 +235,7 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
       const optimizer::TrainingData data = training_data(plan, points);
       optimizer::Selection selection =
           optimizer::fit_by_name(data, settings.model, settings.kriging);
-      const std::string& unit = response_specs()[index].unit;
+      const std::string& unit = config::response_specs()[index].unit;
       const NoiseVerdict verdict = noise_verdict(*selection.model, points);
       fits.models.push_back(
           {name, unit, std::move(selection.model), std::move(selection.candidates), verdict});
@@ -292,7 +292,7 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
                         {"within_dof", m.noise.anova->within_dof},
                         {"p_value", m.noise.anova->p_value}};
     }
-    const ResponseSpec& spec = response_specs()[response_index(m.response)];
+    const config::ResponseSpec& spec = config::response_specs()[response_index(m.response)];
     responses.push_back({{"name", m.response},
                          {"unit", m.unit},
                          {"range", {spec.minimum, finite(spec.maximum)}},

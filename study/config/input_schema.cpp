@@ -3,9 +3,9 @@
 
 #include <numbers>
 
-#include "campaign/responses.hpp"
 #include "key_builder.hpp"
 #include "material_presets.hpp"
+#include "response_catalogue.hpp"
 
 namespace dmls::config {
 
@@ -494,7 +494,7 @@ std::vector<KeySpec> stage_keys() {
 
 std::vector<std::string> response_names() {
   std::vector<std::string> names;
-  for (const campaign::ResponseSpec& response : campaign::response_specs()) {
+  for (const ResponseSpec& response : response_specs()) {
     names.push_back(response.name);
   }
   return names;
@@ -502,7 +502,7 @@ std::vector<std::string> response_names() {
 
 std::vector<NamedQuantity> response_quantities() {
   std::vector<NamedQuantity> quantities;
-  for (const campaign::ResponseSpec& response : campaign::response_specs()) {
+  for (const ResponseSpec& response : response_specs()) {
     quantities.push_back({response.name, response.unit});
   }
   return quantities;

@@ -13,9 +13,9 @@
 
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_store.hpp"
-#include "campaign/responses.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
+#include "config/response_catalogue.hpp"
 
 namespace {
 
@@ -51,7 +51,7 @@ PointRecord done_record(int id, int replicate, double first_response) {
   r.ok = true;
   r.bed = "bed-fingerprint";
   r.wall_seconds = 1.5;
-  r.responses.assign(dmls::campaign::response_specs().size(), 0.25);
+  r.responses.assign(dmls::config::response_specs().size(), 0.25);
   r.responses.front() = first_response;
   return r;
 }
@@ -65,7 +65,7 @@ TEST_F(Store, RecordsAreReadBackWholeByAResumedStore) {
     PointRecord failed;
     failed.id = 2;
     failed.error = "the spot is larger than the bed";
-    failed.responses.assign(dmls::campaign::response_specs().size(), NAN);
+    failed.responses.assign(dmls::config::response_specs().size(), NAN);
     store.record(failed);
     store.write_tables(plan, config, store.records());
   }
