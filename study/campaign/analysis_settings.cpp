@@ -1,6 +1,10 @@
 #include "campaign/analysis_settings.hpp"
 
+#include <stdexcept>
+#include <utility>
+
 #include "config/name_list.hpp"
+#include "optimizer/nlopt_support.hpp"
 
 namespace dmls::campaign {
 
@@ -73,8 +77,22 @@ std::vector<ResponseConstraint> read_constraints(const Config& config) {
 
 }  // namespace
 
+void check_algorithms(const Config& config) {
+  std::vector<config::Diagnostic> problems;
+  for (const char* key : {"optimize.algorithm", "optimize.local_algorithm"}) {
+    if (!config.has_value(key)) continue;
+    try {
+      optimizer::algorithm_from_name(config.text(key));
+    } catch (const std::invalid_argument& problem) {
+      problems.push_back(config::diagnostic_at(config, key, problem.what()));
+    }
+  }
+  if (!problems.empty()) throw config::InputError(std::move(problems));
+}
+
 AnalysisSettings read_analysis_settings(const Config& config,
                                         const std::vector<std::string>& factors) {
+  check_algorithms(config);
   AnalysisSettings settings;
   settings.enabled = set_in_file(config);
   if (const auto names = config.optional_text("surrogate.responses")) {

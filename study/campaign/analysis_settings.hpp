@@ -3,8 +3,8 @@
 //
 // The campaign file states which responses to fit and how, what to optimise over which factors
 // under which constraints, how many refinement rounds to run and whether to verify the optimum.
-// The loader has checked every key (names, ranges, factors); this is the typed form the analysis
-// works from.
+// The loader has checked every key (names, ranges, factors) but the NLopt algorithms, which only
+// the optimizer knows (check_algorithms); this is the typed form the analysis works from.
 
 #include <map>
 #include <optional>
@@ -56,7 +56,14 @@ struct AnalysisSettings {
   double failure_radius = 0.1;          ///< on the unit cube, around each failed point
 };
 
+/// Refuses (config::InputError, at the key) an optimize.algorithm or optimize.local_algorithm
+/// that is not a derivative-free NLopt algorithm. The optimizer decides that, and the input loader
+/// knows nothing of the optimizer, so the campaign checks it before anything runs: here, in
+/// read_analysis_settings, and in `dmls-study check`.
+void check_algorithms(const config::Config& config);
+
 /// The analysis settings of a loaded campaign; `factors` are the design's factor keys in order.
+/// Throws config::InputError as check_algorithms does.
 AnalysisSettings read_analysis_settings(const config::Config& config,
                                         const std::vector<std::string>& factors);
 

@@ -20,6 +20,7 @@
 
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_settings.hpp"
+#include "campaign/analysis_settings.hpp"
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_runner.hpp"
 #include "campaign/design_checks.hpp"
@@ -133,6 +134,9 @@ int check_command(const Arguments& args) {
   if (!config) return kBadInput;
   std::cout << config::format_resolved(*config);
   try {
+    // The NLopt algorithms a campaign names are the optimizer's to judge; a run refuses them
+    // before anything runs, and so does check.
+    if (config->is_campaign()) campaign::check_algorithms(*config);
     const std::vector<config::Diagnostic> warnings =
         config->is_campaign()
             ? campaign::design_warnings(*config, campaign::make_plan(*config))

@@ -13,7 +13,6 @@
 #include "config/assignments.hpp"
 #include "config/material_presets.hpp"
 #include "config/name_list.hpp"
-#include "optimizer/nlopt_support.hpp"
 
 namespace dmls::config {
 
@@ -411,15 +410,6 @@ class Rules {
     }
   }
 
-  void algorithm(const std::string& key) {
-    if (!config_.has_value(key)) return;
-    try {
-      optimizer::algorithm_from_name(config_.text(key));
-    } catch (const std::invalid_argument& problem) {
-      fail(key, "", problem.what());
-    }
-  }
-
   /// Every [optimize] entry names a factor, once; limits are ordered and inside the design.
   void optimize() {
     const auto factors = factor_bounds();
@@ -486,8 +476,6 @@ class Rules {
              "the trade-off is the objective itself; name a second goal");
       }
     }
-    algorithm("optimize.algorithm");
-    algorithm("optimize.local_algorithm");
   }
 
   /// A calibration file: the simulation input plus [calibration]; calibrate makes the design
