@@ -111,3 +111,10 @@ add_dependencies(dmls_report_tests dmls-study)
 # CTest would otherwise repeat in a process per test.
 add_test(NAME ReportOfACampaign COMMAND dmls_report_tests)
 set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration ${DMLS_TEST_ENVIRONMENT})
+
+# The layering of docs/architecture.md: scripts/check-layering.sh passes on this tree and refuses
+# copies of it with a forbidden include planted (CTest label `layering`; CI also runs the check
+# itself first).
+add_test(NAME LayeringCheck
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(LayeringCheck PROPERTIES LABELS layering)
