@@ -41,6 +41,7 @@ add_library(dmls_study STATIC
   config/loader.cpp
   config/material_presets.cpp
   config/name_list.cpp
+  config/response_catalogue.cpp
   config/assignments.cpp
   config/schema.cpp
   config/units.cpp
@@ -78,6 +79,8 @@ add_library(dmls_study STATIC
   validation/validation_file.cpp
   validation/zbs_correlation.cpp
 )
+# Its headers are named for their folder under study/ ("campaign/...", "config/..."): study/ holds
+# nothing else, so it is the include root itself.
 target_include_directories(dmls_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Campaigns over MPI ranks (docs/scaling.md): a library of its own, so that only these files see
@@ -97,7 +100,8 @@ if(DMLS_MPI)
                                                INTERFACE DMLS_WITH_MPI=1)
 endif()
 target_link_libraries(dmls_study
-  PUBLIC dmls_engine dmls_optimizer dmls_design dmls_reports fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC dmls_engine dmls_optimizer dmls_design dmls_csv dmls_reports fmt::fmt
+         nlohmann_json::nlohmann_json
   PRIVATE dmls_warnings tomlplusplus::tomlplusplus PkgConfig::UDUNITS GSL::gsl
           hdf5::hdf5 spdlog::spdlog)
 

@@ -21,6 +21,7 @@ add_subdirectory(laser)
 add_subdirectory(thermal)
 add_subdirectory(process)
 target_link_libraries(dmls_engine_tests PRIVATE dmls_engine dmls_warnings GTest::gtest_main)
+target_include_directories(dmls_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dmls_engine_tests PRIVATE DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine
                      ${DMLS_TEST_ENVIRONMENT})
@@ -51,8 +52,8 @@ gtest_discover_tests(dmls_input_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 
 # Unit and property tests of the other libraries, and of the command line.
 add_executable(dmls_tests
-  reports/test_csv_reader.cpp
-  reports/test_csv_table.cpp
+  csv/test_csv_reader.cpp
+  csv/test_csv_table.cpp
   reports/test_encodings.cpp
   reports/test_html_page.cpp
   reports/test_plot_folder.cpp
@@ -112,3 +113,10 @@ add_dependencies(dmls_report_tests dmls-study)
 # CTest would otherwise repeat in a process per test.
 add_test(NAME ReportOfACampaign COMMAND dmls_report_tests)
 set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration ${DMLS_TEST_ENVIRONMENT})
+
+# The layering of docs/architecture.md: scripts/check-layering.sh passes on this tree and refuses
+# copies of it with a forbidden include planted (CTest label `layering`; CI also runs the check
+# itself first).
+add_test(NAME LayeringCheck
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(LayeringCheck PROPERTIES LABELS layering)

@@ -1,6 +1,6 @@
 #include "campaign/campaign_front.hpp"
 
-#include "campaign/responses.hpp"
+#include "config/response_catalogue.hpp"
 #include "optimizer/pareto_front.hpp"
 
 namespace dmls::campaign {
@@ -51,13 +51,13 @@ std::optional<CampaignFront> campaign_front(const AnalysisSettings& settings, co
   header.insert(header.end(), {objective, objective + "_sd", trade.response, trade.response + "_sd",
                                "meets_trade_off_limits"});
   CampaignFront out;
-  out.table = reports::CsvTable(header);
+  out.table = csv::CsvTable(header);
   nlohmann::json pairs = nlohmann::json::array();
   for (const optimizer::FrontPoint& p : front) {
     const auto [mean, sd] = value_and_sd(fits, objective, problem.objective, p.point);
     const auto [trade_mean, trade_sd] =
         value_and_sd(fits, trade.response, problem.trade_off, p.point);
-    std::vector<reports::CsvCell> row;
+    std::vector<csv::CsvCell> row;
     for (Eigen::Index j = 0; j < p.point.size(); ++j) row.emplace_back(p.point(j));
     row.insert(row.end(), {mean, sd, trade_mean, trade_sd,
                            meets(settings.constraints, trade.response, trade_mean) ? 1.0 : 0.0});
@@ -69,7 +69,7 @@ std::optional<CampaignFront> campaign_front(const AnalysisSettings& settings, co
     pairs.push_back({{"objective", mean}, {"trade_off", trade_mean}, {"point", point}});
   }
   out.record = {{"response", trade.response},
-                {"unit", find_response(trade.response)->unit},
+                {"unit", config::find_response(trade.response)->unit},
                 {"sense", trade.sense == optimizer::Sense::maximise ? "maximize" : "minimize"},
                 {"at_optimum", problem.trade_off(optimum.point)},
                 {"levels", trade.levels},

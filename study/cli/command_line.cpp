@@ -20,6 +20,7 @@
 
 #include "calibration/calibration_run.hpp"
 #include "calibration/calibration_settings.hpp"
+#include "campaign/analysis_settings.hpp"
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_runner.hpp"
 #include "campaign/design_checks.hpp"
@@ -34,8 +35,8 @@
 #include "config/listing.hpp"
 #include "config/loader.hpp"
 #include "config/schema.hpp"
+#include "csv/text_file.hpp"
 #include "engine/dem_system.hpp"
-#include "reports/text_file.hpp"
 #include "simulation/plausibility.hpp"
 #include "simulation/process_config.hpp"
 #include "simulation/run_simulation.hpp"
@@ -133,6 +134,9 @@ int check_command(const Arguments& args) {
   if (!config) return kBadInput;
   std::cout << config::format_resolved(*config);
   try {
+    // The NLopt algorithms a campaign names are the optimizer's to judge; a run refuses them
+    // before anything runs, and so does check.
+    if (config->is_campaign()) campaign::check_algorithms(*config);
     const std::vector<config::Diagnostic> warnings =
         config->is_campaign()
             ? campaign::design_warnings(*config, campaign::make_plan(*config))
@@ -174,7 +178,7 @@ class InputCopy {
     const std::filesystem::path copy = directory / "input.toml";
     // Running the copy itself again (simulate DIR/input.toml -o DIR) keeps it as it is.
     if (std::filesystem::exists(copy) && std::filesystem::equivalent(input_, copy)) return;
-    reports::write_text_atomically(copy, text_);
+    csv::write_text_atomically(copy, text_);
   }
 
  private:
