@@ -158,6 +158,7 @@ int main(int argc, char** argv) {
   long long steps = 10000;
   long long segments = 1;
   double near_skin_fraction = DemSettings{}.near_skin_fraction;
+  bool fixed_threads = false;
   int threads = 1;
   bool conduction = false;
   bool paired = false;
@@ -167,6 +168,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "time steps to time")->check(CLI::PositiveNumber);
   app.add_option("--segments", segments, "time the steps in this many equal segments")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--fixed-threads", fixed_threads,
+               "every step on --threads threads (no ThreadGovernor), to measure its cost");
   app.add_option("--near-skin-fraction", near_skin_fraction,
                  "skin of the near list the kernels scan, as a fraction of the skin")
       ->check(CLI::Range(1e-6, 1.0));
@@ -210,6 +213,7 @@ int main(int argc, char** argv) {
   settings.domain = {{-1e-3, -1e-3, -1e-3},
                      {tiles_x * kLength + 1e-3, tiles_y * kWidth + 1e-3, kHeight + 1e-3}};
   settings.conduction = conduction;
+  settings.adapt_threads = !fixed_threads;
   const std::optional<double> plate = conduction ? std::optional(kPlateTemperature) : std::nullopt;
   DemSystem system(std::move(particles), {powder},
                    five_walls(tiles_x * kLength, tiles_y * kWidth, plate), settings);

@@ -77,10 +77,7 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
 void DemSystem::run(std::int64_t steps) {
   if (steps <= 0) return;
   const int most = omp_get_max_threads();
-  const bool governed = settings_.adapt_threads && most > 1 &&
-                        steps >= ThreadGovernor::kFewestSteps &&
-                        static_cast<std::int64_t>(particles_.size()) >= kMinParallelLoop;
-  if (!governed) {
+  if (!settings_.adapt_threads || most == 1) {
     run_steps(steps);
     return;
   }
@@ -90,6 +87,14 @@ void DemSystem::run(std::int64_t steps) {
     int threads;
     ~Restore() { omp_set_num_threads(threads); }
   } restore{most};
+  // Short runs and small systems (whose kernels mostly run serially) are not timed: they run on
+  // the governor's choice as it stands.
+  if (steps < ThreadGovernor::kFewestSteps ||
+      static_cast<std::int64_t>(particles_.size()) < kMinParallelLoop) {
+    omp_set_num_threads(governor_.choice());
+    run_steps(steps);
+    return;
+  }
   while (steps > 0) {
     const std::int64_t chunk = std::min(steps, governor_.chunk_steps());
     omp_set_num_threads(governor_.threads());

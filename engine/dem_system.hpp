@@ -115,6 +115,10 @@ class DemSystem {
   void remove_particles(const std::vector<bool>& leaving);
   /// Advances `steps` time steps (in chunks on the governor's thread count, DemSettings).
   void run(std::int64_t steps);
+  /// The governor of the thread count, to hand on to the next system of a process (its waits and
+  /// choice carry over) or to take one over.
+  const ThreadGovernor& governor() const { return governor_; }
+  void set_governor(const ThreadGovernor& governor) { governor_ = governor; }
   void step();
 
   const Particles& particles() const { return particles_; }

@@ -8,11 +8,15 @@ namespace dmls::engine {
 /// On a busy machine (other CPU-bound work on every core) a thread of a team is often
 /// descheduled, and its partners wait for it at every barrier of a step — several per step — so
 /// a team of two can run slower than one thread (docs/performance.md, "On a busy machine"). The
-/// governor makes the slowdown no worse than the CPU share left: the run advances in chunks, each
-/// timed; most chunks run on the choice that was faster, and now and then one runs on the other
-/// (a probe), so the choice follows the machine's load. A probe that loses waits twice as long
-/// for the next, up to kLongestWait chunks (about 1 % of the time lost on a quiet machine, where
-/// the team wins every probe); a switch starts over.
+/// governor makes the slowdown no worse than the CPU share left: the steps run on the choice that
+/// was faster, timed, and now and then on the other for kProbeSeconds (a probe), whose mean rate
+/// is compared with the choice's mean rate since the last probe; the faster by kMargin becomes the
+/// choice. Means over many steps, because a busy team's rate is bimodal (fast while both threads
+/// hold a core, a tenth of that while one waits for the other). A probe that loses doubles the
+/// time to the next, from kShortestWait to kLongestWait seconds of steps, which bounds what
+/// probing costs a quiet machine (where the team wins every probe) to 1-3 % in the first seconds
+/// and under 0.5 % after a minute; a switch starts over. A process keeps one governor over its
+/// stages (DemSystem::set_governor), so the waits carry over.
 ///
 /// The engine's results do not depend on the thread count (each particle sums its contacts in a
 /// fixed order), so the governor changes how long a run takes and nothing else.
@@ -21,36 +25,44 @@ class ThreadGovernor {
   /// `most`: the team size a run may use (omp_get_max_threads() when the run starts).
   explicit ThreadGovernor(int most);
 
-  /// The threads the next chunk runs on, and how many steps it should take: enough for about
-  /// kChunkSeconds at the last measured rate (at least kFewestSteps).
+  /// The threads the next chunk runs on, and how many steps it should take: about kChunkSeconds
+  /// at the rate last measured on those threads (at least kFewestSteps).
   int threads() const { return probing_ ? other() : choice_; }
   std::int64_t chunk_steps() const;
 
   /// The last chunk ran `steps` steps in `seconds` on threads().
   void record(std::int64_t steps, double seconds);
 
-  /// The choice most chunks run on now, and the team size it was made for.
+  /// The choice most steps run on now, and the team size it was made for.
   int choice() const { return choice_; }
   int most() const { return most_; }
 
   static constexpr double kChunkSeconds = 0.05;
   static constexpr std::int64_t kFewestSteps = 20;
-  static constexpr int kShortestWait = 4;  ///< chunks between probes after a switch
-  static constexpr int kLongestWait = 64;
+  static constexpr double kProbeSeconds = 0.15;
+  static constexpr double kShortestWait = 1.0;  ///< s of steps between probes after a switch
+  static constexpr double kLongestWait = 16.0;
   /// A probe must be this much faster than the choice to replace it (noise is not a reason).
   static constexpr double kMargin = 1.1;
 
  private:
+  /// Steps and seconds accumulated over a phase (the choice's since the last probe, or a probe).
+  struct Tally {
+    double steps = 0.0;
+    double seconds = 0.0;
+    double rate() const { return seconds > 0.0 ? steps / seconds : 0.0; }
+  };
   int other() const { return choice_ == most_ ? 1 : most_; }
-  double& rate_of(int threads) { return threads == most_ ? team_rate_ : single_rate_; }
 
   int most_;
   int choice_;
   bool probing_ = false;
-  int wait_ = kShortestWait;  ///< chunks between probes
-  int since_probe_ = 0;
-  double team_rate_ = 0.0;  ///< steps per second, the latest chunk's on each choice
-  double single_rate_ = 0.0;
+  /// The first probe comes as soon as the team has a mean rate: a run that starts on a busy
+  /// machine loses little before its first choice, and a quiet one pays one short probe.
+  double wait_ = kProbeSeconds;
+  Tally phase_;
+  double choice_rate_ = 0.0;          ///< steps per second, the choice's over its last phase
+  double last_rate_[2] = {0.0, 0.0};  ///< the latest chunk's on one thread [0] and on the team [1]
 };
 
 }  // namespace dmls::engine

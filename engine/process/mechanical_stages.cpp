@@ -113,6 +113,7 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
   particles_.keep_only(keep);
   walls.insert(walls.end(), fixtures.begin(), fixtures.end());
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
+  if (governor_) system.set_governor(*governor_);
   const double fall = std::sqrt(2.0 * height / std::max(spec_.gravity, 1e-12));
   begin_sampling(report.type, s.max_duration);
   settle(system, s.settle_speed, fall, s.max_duration, report);
@@ -145,6 +146,7 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   const DemSettings settings = mechanics_settings(FarWall::overflow_edge);
   mechanics_opening_ = ledger_;
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
+  if (governor_) system.set_governor(*governor_);
   begin_sampling(report.type, sweep + s.max_settle);
   advance_mechanics(system, sweep, report);
   settle(system, s.settle_speed, 0.0, s.max_settle, report);
@@ -205,6 +207,7 @@ void ProcessRun::settle(DemSystem& system, double settle_speed, double min_time,
 }
 
 void ProcessRun::finish_mechanics(DemSystem& system, StageReport& report) {
+  governor_ = system.governor();
   report.time_step = system.settings().time_step;
   report.removed = system.departures().size();
   report.contacts = system.contacts();

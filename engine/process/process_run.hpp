@@ -127,6 +127,9 @@ class ProcessRun {
   ProcessPosition position_;
   HeatLedger ledger_;
   HeatLedger mechanics_opening_;  ///< the ledger when the running mechanical stage began
+  /// The thread-count governor of the last mechanical stage, handed to the next (unset before the
+  /// first: its system starts one).
+  std::optional<ThreadGovernor> governor_;
   double beam_missed_ = 0.0;
   double time_ = 0.0;
   double next_sample_ = 0.0;

@@ -1,5 +1,5 @@
 // ThreadGovernor: the team while it is faster, one thread while the team is slower (a busy
-// machine), and back when the load goes; probes rare on a quiet machine.
+// machine), and back when the load goes; probes cost a quiet machine little.
 
 #include <gtest/gtest.h>
 
@@ -10,63 +10,73 @@
 namespace dmls::engine {
 namespace {
 
-/// Runs `chunks` chunks whose time per step is `seconds_per_step(threads)`; returns how many ran
-/// on one thread.
-int run_chunks(ThreadGovernor& governor, int chunks,
-               const std::function<double(int)>& seconds_per_step) {
-  int single = 0;
-  for (int c = 0; c < chunks; ++c) {
+/// Seconds spent on each thread count.
+struct Spent {
+  double single = 0.0;
+  double team = 0.0;
+};
+
+/// Runs chunks for `seconds` of run time whose time per step is `seconds_per_step(threads,
+/// chunk)`; returns where the time went.
+Spent run_for(ThreadGovernor& governor, double seconds,
+              const std::function<double(int, int)>& seconds_per_step) {
+  Spent spent;
+  for (int chunk = 0; spent.single + spent.team < seconds; ++chunk) {
     const int threads = governor.threads();
     const std::int64_t steps = governor.chunk_steps();
-    single += threads == 1 ? 1 : 0;
-    governor.record(steps, static_cast<double>(steps) * seconds_per_step(threads));
+    const double taken = static_cast<double>(steps) * seconds_per_step(threads, chunk);
+    (threads == 1 ? spent.single : spent.team) += taken;
+    governor.record(steps, taken);
   }
-  return single;
+  return spent;
 }
 
 /// A quiet machine: two threads make 1.7 times one thread's speed.
-double quiet(int threads) {
+double quiet(int threads, int) {
   return threads == 2 ? 1e-3 / 1.7 : 1e-3;
 }
-/// A busy one: the team waits at its barriers for a descheduled thread, three times slower.
-double busy(int threads) {
-  return threads == 2 ? 3e-3 : 2e-3;
+/// A busy one: one thread at half a core; the team fast while both threads hold a core, ten
+/// times slower while one waits for its descheduled partner, in turns: on average slower than
+/// one thread, though some of its chunks are faster.
+double busy(int threads, int chunk) {
+  if (threads == 1) return 2e-3;
+  return chunk % 3 == 0 ? 1e-3 : 10e-3;
 }
 
-TEST(ThreadGovernor, KeepsTheTeamOnAQuietMachineAndProbesRarely) {
+TEST(ThreadGovernor, KeepsTheTeamOnAQuietMachineAndProbesLittle) {
   ThreadGovernor governor(2);
   EXPECT_EQ(governor.threads(), 2);
-  const int single = run_chunks(governor, 1000, quiet);
+  const Spent first = run_for(governor, 6.0, quiet);
   EXPECT_EQ(governor.choice(), 2);
-  // Probes after 4, 8, 16, 32 and then every 64 chunks: 4 + 15 = 19 of 1000 chunks, each at
-  // 1/1.7 of the team's speed: about 1 % of the time lost.
-  EXPECT_LE(single, 20);
-  EXPECT_GE(single, 5) << "it must keep looking";
+  // Probes after 0.15, 1 and 2 s of steps, 0.15 s each: under 8 % of the first 6 s on one
+  // thread (at 1/1.7 of the team's speed: 3 % of the time lost).
+  EXPECT_LE(first.single, 0.08 * 6.0);
+  EXPECT_GT(first.single, 0.0) << "it must look";
+  const Spent later = run_for(governor, 120.0, quiet);
+  EXPECT_LE(later.single, 0.015 * 120.0) << "then 0.15 s every 8, then 16 s: about 1 %";
+  EXPECT_EQ(governor.choice(), 2);
 }
 
 TEST(ThreadGovernor, GoesToOneThreadWhenTheTeamIsSlowerAndBackWhenTheLoadGoes) {
   ThreadGovernor governor(2);
-  run_chunks(governor, 10, quiet);
+  run_for(governor, 3.0, quiet);
   ASSERT_EQ(governor.choice(), 2);
   // The load comes: the next probe, at most the longest wait away, finds one thread faster.
-  int chunks = 0;
-  for (; governor.choice() == 2 && chunks < 70; ++chunks) run_chunks(governor, 1, busy);
-  EXPECT_EQ(governor.choice(), 1) << "after " << chunks << " chunks";
-  EXPECT_LE(chunks, ThreadGovernor::kLongestWait + 1);
-  // Under the load, most chunks then run on one thread.
-  EXPECT_GE(run_chunks(governor, 500, busy), 480);
-  // The load goes: the team is back at the next probe, at most the longest wait away (3 s of
-  // 50 ms chunks).
-  chunks = 0;
-  for (; governor.choice() == 1 && chunks < 70; ++chunks) run_chunks(governor, 1, quiet);
+  run_for(governor, ThreadGovernor::kLongestWait + 1.0, busy);
+  EXPECT_EQ(governor.choice(), 1);
+  // Under the load, most of the time goes to one thread.
+  const Spent loaded = run_for(governor, 60.0, busy);
+  EXPECT_EQ(governor.choice(), 1);
+  EXPECT_GE(loaded.single, 0.9 * 60.0);
+  // The load goes: the team is back at the next probe.
+  run_for(governor, ThreadGovernor::kLongestWait + 1.0, quiet);
   EXPECT_EQ(governor.choice(), 2);
-  EXPECT_LE(chunks, ThreadGovernor::kLongestWait + 1);
 }
 
 TEST(ThreadGovernor, NoiseWithinTheMarginChangesNothing) {
   ThreadGovernor governor(2);
   // One thread 5 % faster than the team: not worth a switch (kMargin 1.1).
-  run_chunks(governor, 500, [](int threads) { return threads == 2 ? 1.05e-3 : 1e-3; });
+  run_for(governor, 60.0, [](int threads, int) { return threads == 2 ? 1.05e-3 : 1e-3; });
   EXPECT_EQ(governor.choice(), 2);
 }
 
@@ -76,7 +86,7 @@ TEST(ThreadGovernor, ChunksLastAboutTheirTimeAndOneThreadIsNeverGoverned) {
   governor.record(100, 0.01);  // 10,000 steps per second
   EXPECT_EQ(governor.chunk_steps(), 500) << "0.05 s at 10,000 steps/s";
   ThreadGovernor alone(1);
-  run_chunks(alone, 100, busy);
+  run_for(alone, 30.0, busy);
   EXPECT_EQ(alone.threads(), 1);
   EXPECT_EQ(alone.choice(), 1);
 }
