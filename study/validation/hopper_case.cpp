@@ -59,11 +59,7 @@ std::vector<engine::Wall> floor_with_outlet(double side) {
 /// The bin: the floor and four side planes; the beads are poured loosely (solid fraction 0.25)
 /// and settle behind the gate before it opens.
 DischargeResult discharge(const Bin& g, double modulus, std::uint64_t seed) {
-  DischargeSetup s;
-  s.seed = seed;
-  s.material = beads(modulus);
-  s.diameter = kBead;
-  s.beads = g.beads;
+  DischargeSetup s = discharge_setup(modulus, kBead, g.beads, seed);
   s.container = floor_with_outlet(g.side);
   for (engine::Wall& side : square_sides(g.side)) s.container.push_back(std::move(side));
   const double solid = static_cast<double>(g.beads) * bead_mass(kBead) / kDensity;
@@ -71,13 +67,8 @@ DischargeResult discharge(const Bin& g, double modulus, std::uint64_t seed) {
   const double column = solid / (0.25 * inner * inner);
   s.fill_low = {-0.5 * inner, -0.5 * inner, 0.5 * kBead};
   s.fill_high = {0.5 * inner, 0.5 * inner, column};
-  s.outlet_height = 0.0;
-  s.time_step = rayleigh_step(s.material, kBead);
   // The highest beads fall about the column's height; then the bed comes to rest.
   s.settle_time = fall_time(column) + 0.5;
-  s.max_discharge_time =
-      3.0 * kExperimentTime * static_cast<double>(g.beads) / static_cast<double>(kExperimentBeads);
-  s.stall_time = 1.0;
   return run_discharge(s);
 }
 

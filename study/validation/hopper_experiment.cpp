@@ -33,6 +33,21 @@ double beverloo_rate(double diameter) {
          std::pow(kOutlet - 1.5 * diameter, 2.5);
 }
 
+DischargeSetup discharge_setup(double modulus, double diameter, std::size_t beads,
+                               std::uint64_t seed) {
+  DischargeSetup s;
+  s.seed = seed;
+  s.material = hopper::beads(modulus);
+  s.diameter = diameter;
+  s.beads = beads;
+  s.outlet_height = 0.0;
+  s.time_step = rayleigh_step(s.material, diameter);
+  s.max_discharge_time =
+      3.0 * kExperimentTime * static_cast<double>(beads) / static_cast<double>(kExperimentBeads);
+  s.stall_time = 1.0;
+  return s;
+}
+
 std::vector<engine::Wall> square_sides(double side) {
   constexpr double kForever = std::numeric_limits<double>::infinity();
   const double half = 0.5 * side;

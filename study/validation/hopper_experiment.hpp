@@ -36,6 +36,13 @@ double rayleigh_step(const engine::Material& material, double diameter);
 /// rho_b = 0.6 rho.
 double beverloo_rate(double diameter);
 
+/// A discharge of `beads` beads of `diameter` at the softened `modulus`, poured with `seed`: the
+/// gate at the outlet (z = 0), the time step, at most three times the experiment's time scaled
+/// to the bead count, and a stop once nothing has left for a second. The case adds its
+/// container, its fill region and its settling time.
+DischargeSetup discharge_setup(double modulus, double diameter, std::size_t beads,
+                               std::uint64_t seed);
+
 /// The four vertical planes of a square bin of side `side` around the z axis.
 std::vector<engine::Wall> square_sides(double side);
 

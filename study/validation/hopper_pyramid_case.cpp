@@ -42,11 +42,7 @@ struct Frustum {
 /// are poured through (inside the frustum every bead is farther in than the planes).
 DischargeResult discharge(const Frustum& g, std::uint64_t seed) {
   constexpr double kForever = std::numeric_limits<double>::infinity();
-  DischargeSetup s;
-  s.seed = seed;
-  s.material = beads(kModulus);
-  s.diameter = kBead;
-  s.beads = g.beads;
+  DischargeSetup s = discharge_setup(kModulus, kBead, g.beads, seed);
   s.container.push_back(
       {engine::make_pyramid_hopper(g.top, kOutlet, g.height, {0, 0, 0}), {}, kForever, 0});
   for (engine::Wall& side : square_sides(g.top)) s.container.push_back(std::move(side));
@@ -56,12 +52,7 @@ DischargeResult discharge(const Frustum& g, std::uint64_t seed) {
   const double column = solid / (0.3 * inner * inner);
   s.fill_low = {-0.5 * inner, -0.5 * inner, g.height};
   s.fill_high = {0.5 * inner, 0.5 * inner, g.height + column};
-  s.outlet_height = 0.0;
-  s.time_step = rayleigh_step(s.material, kBead);
   s.settle_time = fall_time(g.height + column) + 0.5;
-  s.max_discharge_time =
-      3.0 * kExperimentTime * static_cast<double>(g.beads) / static_cast<double>(kExperimentBeads);
-  s.stall_time = 1.0;
   return run_discharge(s);
 }
 
