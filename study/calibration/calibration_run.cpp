@@ -412,8 +412,9 @@ CalibrationOutcome run_calibration(const config::Config& config, const std::stri
   outcome.missed_fitted_rows = missed;
   if (!missed.empty()) {
     lines.push_back(fmt::format(
-        "the fitted model does not reproduce row{} {} it was fitted to: no parameter in range "
-        "meets {} within {} uncertainties, so the calibration does not hold there",
+        "the fitted model does not reproduce row{} {} it was fitted to: the best fit to all "
+        "fitted rows misses {} by more than {} uncertainties, so the calibration does not hold "
+        "there",
         missed.size() > 1 ? "s" : "", fmt::join(missed, ", "), missed.size() > 1 ? "them" : "it",
         kReproduced));
   }
