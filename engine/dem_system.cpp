@@ -43,7 +43,6 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
       settings_(settings),
       neighbors_(make_neighbor_list(settings, particles_)),
       walls_(std::move(walls)) {
-  governor_ = ThreadGovernor(omp_get_max_threads());
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("time step must be positive");
   for (const std::int32_t m : particles_.material) require_material(m, "a particle");
   for (const Wall& wall : walls_) require_material(wall.material, "a wall");

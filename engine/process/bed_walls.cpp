@@ -52,25 +52,27 @@ std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec&
   return on_rim;
 }
 
-double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed,
-                         double setback) {
-  return (bed.length + 3.0 * max_diameter + setback) / blade_speed;
-}
+namespace {
 
+/// How far a mesh blade's lower edge (the frontmost of its lowest points) lies behind its front,
+/// in the blade's frame (MeshWallSpec): zero for a square edge, the radius for a rounded one.
 double lower_edge_setback(const TriangleMesh& blade) {
-  const std::vector<Vec3>& v = blade.vertices();
-  double low = v.front().z;
-  double front = v.front().x;
-  for (const Vec3& p : v) {
-    low = std::min(low, p.z);
-    front = std::max(front, p.x);
-  }
+  const double low = blade.bounds().lo.z;
+  const double front = blade.bounds().hi.x;
+  const double tolerance = 1e-6 * norm(blade.bounds().hi - blade.bounds().lo);
   double lowest_front = -std::numeric_limits<double>::infinity();
-  const double tolerance = 1e-6 * std::abs(front - low) + 1e-12;
-  for (const Vec3& p : v) {
+  for (const Vec3& p : blade.vertices()) {
     if (p.z <= low + tolerance) lowest_front = std::max(lowest_front, p.x);
   }
   return front - lowest_front;
+}
+
+}  // namespace
+
+double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed,
+                         const TriangleMesh* blade_mesh) {
+  const double setback = blade_mesh ? lower_edge_setback(*blade_mesh) : 0.0;
+  return (bed.length + 3.0 * max_diameter + setback) / blade_speed;
 }
 
 std::vector<bool> inside_walls(const Particles& particles, const std::vector<Wall>& walls) {
@@ -99,10 +101,9 @@ std::vector<Wall> recoat_walls(const BedSpec& bed, double layer_top, double max_
           ? WallGeometry(blade_mesh->translated({0.0, 0.0, layer_top}))
           : WallGeometry(BoxWall({-2.0 * d, -bed.width, layer_top},
                                  {0.0, 2.0 * bed.width, layer_top + 1.0}, Containment::obstacle));
-  const double setback = blade_mesh ? lower_edge_setback(*blade_mesh) : 0.0;
   Wall blade{.geometry = std::move(shape),
              .velocity = {blade_speed, 0.0, 0.0},
-             .removal_time = recoat_sweep_time(bed, d, blade_speed, setback)};
+             .removal_time = recoat_sweep_time(bed, d, blade_speed, blade_mesh)};
   blade.material = bed.wall_material;
   walls.push_back(std::move(blade));
   return walls;

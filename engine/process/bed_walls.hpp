@@ -40,13 +40,10 @@ std::vector<bool> on_the_overflow_rim(const Particles& particles, const BedSpec&
 
 /// How long the recoater blade takes to carry its lower edge past the far wall (by three
 /// diameters, so that the powder it pushed has dropped over the edge). The straight blade's lower
-/// edge starts at x = 0; a mesh blade's (the frontmost of its lowest points) `setback` behind it.
+/// edge starts at x = 0; that of `blade_mesh` (the frontmost of its lowest points, in the blade's
+/// frame of MeshWallSpec) as far behind as it lies behind the mesh's front.
 double recoat_sweep_time(const BedSpec& bed, double max_diameter, double blade_speed,
-                         double setback = 0.0);
-
-/// How far a mesh blade's lower edge (the frontmost of its lowest points) lies behind its front,
-/// in the blade's frame (MeshWallSpec): zero for a square edge, the radius for a rounded one.
-double lower_edge_setback(const TriangleMesh& blade);
+                         const TriangleMesh* blade_mesh = nullptr);
 
 /// The bed's walls during recoating, the blade last: an obstacle box whose bottom is at the layer
 /// height, or `blade_mesh` (in the blade's frame, MeshWallSpec) with its lower edge there, moving

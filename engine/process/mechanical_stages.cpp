@@ -139,8 +139,7 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
         position_.layer, thinner));
   }
   const TriangleMesh* blade = blade_mesh(spec_);
-  const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed,
-                                         blade ? lower_edge_setback(*blade) : 0.0);
+  const double sweep = recoat_sweep_time(bed, max_diameter(), s.blade_speed, blade);
   std::vector<Wall> walls = recoat_walls(bed, layer_top(), max_diameter(), s.blade_speed, blade);
   add_fixed_mesh_walls(spec_, walls);
   const DemSettings settings = mechanics_settings(FarWall::overflow_edge);

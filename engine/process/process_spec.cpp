@@ -61,12 +61,8 @@ void check_stage(const ProcessSpec& spec, const StageSpec& stage) {
 /// powder, and where the sweep's duration counts from), have its lower edge at the layer's top
 /// (z = 0) and sweep the whole width (y from 0 to the bed's width).
 void check_blade(const ProcessSpec& spec, const TriangleMesh& blade) {
-  Vec3 low = blade.vertices().front();
-  Vec3 high = low;
-  for (const Vec3& v : blade.vertices()) {
-    low = {std::min(low.x, v.x), std::min(low.y, v.y), std::min(low.z, v.z)};
-    high = {std::max(high.x, v.x), std::max(high.y, v.y), std::max(high.z, v.z)};
-  }
+  const Vec3& low = blade.bounds().lo;
+  const Vec3& high = blade.bounds().hi;
   const double tolerance = 1e-6 * norm(high - low);
   const std::string name = fmt::format("blade mesh '{}'", blade.name());
   require(std::abs(high.x) <= tolerance,

@@ -38,6 +38,9 @@ class TriangleGrid {
   /// `boxes` must not be empty.
   explicit TriangleGrid(std::vector<Aabb> boxes);
 
+  /// The box enclosing every box.
+  const Aabb& bounds() const { return bounds_; }
+
   /// Calls f(id) exactly once for each box that overlaps `query`, in a deterministic order.
   template <class F>
   void for_each_overlapping(const Aabb& query, F&& f) const {

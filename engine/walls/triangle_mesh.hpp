@@ -46,6 +46,8 @@ class TriangleMesh {
   std::size_t edge_count() const { return edges_.size(); }
   std::size_t vertex_count() const { return vertices_.size(); }
   const std::vector<Vec3>& vertices() const { return vertices_; }
+  /// The axis-aligned box enclosing the mesh.
+  const walls_detail::Aabb& bounds() const { return grid_.bounds(); }
   /// The vertex ids of triangle t, in the order of its corners.
   const std::array<std::uint32_t, 3>& triangle(std::size_t t) const { return triangles_[t].vertex; }
   /// The vertex ids of edge e, lower id first.

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "campaign/responses.hpp"
@@ -51,18 +50,13 @@ std::string exact_text(const config::Value& v) {
 template <class Include>
 std::string fingerprint(const Config& c, Include&& include) {
   std::uint64_t hash = 1469598103934665603ULL;
-  const auto add = [&](const std::string& text) {
-    for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
-  };
   for (const config::Setting& s : c.settings()) {
     if (!include(s.name)) continue;
-    add(s.name + "=" + (s.value ? exact_text(*s.value) : "-") + ";");
-    // A file the run reads (particles, a wall's mesh) counts by its content: an edited file
-    // under the same name is another input (the loader has bounded its size).
-    if (s.spec && s.spec->kind == config::Kind::path && s.value) {
-      std::ifstream in(std::get<std::string>(*s.value), std::ios::binary);
-      add(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
-    }
+    // A file the run reads (particles, a wall's mesh) counts by its content, digested when the
+    // input was loaded: an edited file under the same name is another input.
+    const std::string text =
+        s.name + "=" + (s.value ? exact_text(*s.value) : "-") + s.content_digest + ";";
+    for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
   }
   return fmt::format("{:016x}", hash);
 }

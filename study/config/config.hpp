@@ -35,6 +35,8 @@ struct Setting {
   std::string written;        ///< the value as written when it carried a unit ("800 mm/s")
   std::string origin_detail;  ///< the preset's name (origin preset)
   std::string unit;           ///< SI unit of the value; that of the named key for design bounds
+  /// For a path key: content_digest() of the file when the input was loaded.
+  std::string content_digest;
 };
 
 /// The name of key `leaf` in entry `index` (1-based) of array of tables `array`.

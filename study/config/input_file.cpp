@@ -58,6 +58,18 @@ std::string read_bounded(const std::filesystem::path& file, std::uintmax_t limit
   return text.str();
 }
 
+std::string content_digest(const std::filesystem::path& file) {
+  std::string text;
+  try {
+    text = read_bounded(file, kMaximumDataBytes, {});
+  } catch (const InputError&) {
+    return "";
+  }
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const unsigned char ch : text) hash = (hash ^ ch) * 1099511628211ULL;
+  return fmt::format("{:016x}", hash);
+}
+
 void check_toml_text(const std::string& text, const std::filesystem::path& file) {
   std::uint32_t line = 1, column = 1;  // of text[i]
   std::size_t i = 0;

@@ -33,6 +33,12 @@ void check_bounded(const std::filesystem::path& file, std::uintmax_t limit, cons
 std::string read_bounded(const std::filesystem::path& file, std::uintmax_t limit,
                          const Location& where, const std::string& key = "");
 
+/// A digest of the content of `file` (FNV-1a, 16 hex digits) when it is a regular file within
+/// kMaximumDataBytes, else "" (whatever reads the file refuses it then, at its key). The loader
+/// keeps it with every path key's setting, so that the campaign's fingerprints see an edited file
+/// as another input without reading it again for every point.
+std::string content_digest(const std::filesystem::path& file);
+
 /// Throws InputError at the line and column where `text` nests arrays, inline tables or dotted
 /// keys deeper than kMaximumNesting, or holds a character outside ASCII where TOML allows none
 /// (outside strings and comments), which the TOML parser (toml++ 3.3) cannot read safely.

@@ -229,7 +229,7 @@ class Resolver {
   bool read_key(const KeySpec& spec, const std::string& name, const toml::node& node,
                 const toml::table* entry) {
     if (set_twice(name, where(node))) return false;
-    Setting setting{name, &spec, std::nullopt, Origin::file, where(node), "", "", spec.unit};
+    Setting setting{name, &spec, std::nullopt, Origin::file, where(node), "", "", spec.unit, ""};
     try {
       setting.value = parse_value(spec, node, entry, setting.written);
     } catch (const UnitError& problem) {
@@ -242,6 +242,9 @@ class Resolver {
       return false;
     }
     if (const KeySpec* target = bound_target(spec, entry)) setting.unit = target->unit;
+    if (spec.kind == Kind::path) {
+      setting.content_digest = content_digest(std::get<std::string>(*setting.value));
+    }
     settings_.push_back(std::move(setting));
     return true;
   }
@@ -442,7 +445,8 @@ class Resolver {
 
   void fill_key(const KeySpec& spec, const std::string& name, const MaterialPreset* preset,
                 const std::string& preset_name) {
-    Setting setting{name, &spec, std::nullopt, Origin::unset, root_location_, "", "", spec.unit};
+    Setting setting{name,      &spec, std::nullopt, Origin::unset, root_location_, "", "",
+                    spec.unit, ""};
     switch (spec.fallback) {
       case Fallback::value:
         setting.value = spec.default_value;
@@ -527,7 +531,7 @@ class Resolver {
     for (const char* stage : {"deposit", "recoat", "laser", "hold"}) {
       ++index;
       settings_.push_back({entry_key("stage", index, "type"), type, Value(std::string(stage)),
-                           Origin::fallback, root_location_, "", "", ""});
+                           Origin::fallback, root_location_, "", "", "", ""});
       entry_variants_[fmt::format("stage[{}]", index)] = stage;
     }
     return index;

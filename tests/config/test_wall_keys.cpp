@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "campaign/campaign_plan.hpp"
 #include "config/config_support.hpp"
 #include "simulation/process_config.hpp"
 
@@ -105,6 +106,19 @@ TEST(WallKeys, ABladeThatWouldStartInThePowderOrMissASideIsRefusedAtItsLine) {
   // The same box standing in the bed is a fixture, not a blade: accepted.
   EXPECT_EQ(simulation::process_setup(parse(wall_table(ahead, "fixed"))).spec.mesh_walls.size(),
             1u);
+}
+
+TEST(WallKeys, TheBedFingerprintCountsTheWallAndItsFilesContent) {
+  // The campaign store reuses a bed by its fingerprint: a bed poured with another wall, or with
+  // the same file name holding another mesh, is another bed.
+  const std::string file = box_stl("dmls_fixture.stl", {0.2, -0.1, 0.0}, {0.3, 0.7, 0.5});
+  const std::string with_wall = wall_table(file, "fixed");
+  const std::string first = campaign::bed_fingerprint(parse(with_wall));
+  EXPECT_EQ(campaign::bed_fingerprint(parse(with_wall)), first) << "the same input, the same bed";
+  EXPECT_NE(campaign::bed_fingerprint(parse("[bed]\nlength = \"0.6 mm\"\nwidth = \"0.6 mm\"\n")),
+            first);
+  box_stl("dmls_fixture.stl", {0.2, -0.1, 0.0}, {0.35, 0.7, 0.5});  // edited under its name
+  EXPECT_NE(campaign::bed_fingerprint(parse(with_wall)), first);
 }
 
 }  // namespace
