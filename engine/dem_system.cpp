@@ -14,11 +14,6 @@ namespace dmls::engine {
 
 namespace {
 
-ContactModel choose_model(const ContactTable& table) {
-  if (table.has_rolling_friction()) return HertzMindlinRolling{};
-  return HertzMindlin{};
-}
-
 double default_skin(const Particles& particles) {
   if (particles.empty()) return 1e-6;
   return 0.5 * *std::min_element(particles.radius.begin(), particles.radius.end());
@@ -38,8 +33,8 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
                      DemSettings settings)
     : particles_(std::move(particles)),
       materials_(std::move(materials)),
-      table_(materials_, settings.conductance),
-      model_(choose_model(table_)),
+      table_(materials_, settings.conductance, settings.contact),
+      model_(compose_contact_model(settings.contact, table_.has_rolling_friction())),
       settings_(settings),
       neighbors_(make_neighbor_list(settings, particles_)),
       walls_(std::move(walls)) {
@@ -690,35 +685,31 @@ EnergyBudget DemSystem::energy() const {
     e.rotational += 0.5 * p.inertia[i] * norm2(p.angular_velocity[i]);
     e.gravitational -= p.mass[i] * dot(settings_.gravity, p.position[i]);
   }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::uint32_t pair = neighbors_.first[i]; pair < neighbors_.first[i + 1]; ++pair) {
-      const std::uint32_t j = neighbors_.partner[pair];
-      const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
-      if (overlap <= 0.0) continue;
-      const ContactCoefficients& c = table_(p.material[i], p.material[j]);
-      const double radius = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      const double root = std::sqrt(radius * overlap);
-      // Hertz: U = 8/15 Y* sqrt(R*) d^(5/2); Mindlin spring: 1/2 k_t |s|^2.
-      e.elastic += 8.0 / 15.0 * c.effective_modulus * root * overlap * overlap;
-      e.elastic += 0.5 * 8.0 * c.effective_shear_modulus * root * norm2(neighbors_.shear[pair]);
-    }
-  }
-  add_wall_energy(e);
+  std::visit(
+      [&](const auto& model) {
+        using Model = std::decay_t<decltype(model)>;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          for (std::uint32_t pair = neighbors_.first[i]; pair < neighbors_.first[i + 1]; ++pair) {
+            const std::uint32_t j = neighbors_.partner[pair];
+            const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
+            if (overlap <= 0.0) continue;
+            e.elastic += Model::elastic_energy(
+                table_(p.material[i], p.material[j]), overlap,
+                p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
+                p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]), neighbors_.shear[pair]);
+          }
+        }
+        for_each_wall_touch([&](std::size_t w, std::size_t candidate, std::uint32_t i,
+                                const WallTouch& touch) {
+          const double overlap = p.radius[i] - touch.distance;
+          if (overlap <= 0.0) return;
+          e.elastic +=
+              Model::elastic_energy(table_(p.material[i], walls_[w].material), overlap, p.radius[i],
+                                    p.mass[i], wall_history_[w].previous(candidate, touch.feature));
+        });
+      },
+      model_);
   return e;
-}
-
-void DemSystem::add_wall_energy(EnergyBudget& e) const {
-  const Particles& p = particles_;
-  for_each_wall_touch(
-      [&](std::size_t w, std::size_t candidate, std::uint32_t i, const WallTouch& touch) {
-        const double overlap = p.radius[i] - touch.distance;
-        if (overlap <= 0.0) return;
-        const ContactCoefficients& c = table_(p.material[i], walls_[w].material);
-        const double root = std::sqrt(p.radius[i] * overlap);
-        const Vec3 shear = wall_history_[w].previous(candidate, touch.feature);
-        e.elastic += 8.0 / 15.0 * c.effective_modulus * root * overlap * overlap;
-        e.elastic += 0.5 * 8.0 * c.effective_shear_modulus * root * norm2(shear);
-      });
 }
 
 }  // namespace dmls::engine

@@ -68,6 +68,9 @@ struct DemSettings {
   /// Heat conduction over the contacts, every step; off, temperatures are left alone.
   bool conduction = false;
   ConductanceSettings conductance;
+  /// The contact sub-models (contact_models.hpp): Hertz, restitution damping, tangential history
+  /// and constant-torque rolling resistance unless chosen otherwise.
+  ContactModelChoice contact;
   /// Threshold of Particles::time_sintering; NaN: each material's solidus (as ThermalSettings).
   double sintering_temperature = std::numeric_limits<double>::quiet_NaN();
   /// Runs of kFewestSteps or more advance in timed chunks whose thread count a ThreadGovernor
@@ -225,7 +228,6 @@ class DemSystem {
   template <class Model, bool conduct>
   WallKernelResult add_wall_forces(std::size_t begin, std::size_t end);
   bool walls_moved_half_skin() const;
-  void add_wall_energy(EnergyBudget& e) const;
   /// Removes the particles for which leaving(i) holds (see remove_particles); returns the new
   /// index's old index, empty when none left.
   template <class Leaving>

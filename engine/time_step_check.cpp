@@ -8,28 +8,31 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/contact/granular_model.hpp"
 #include "engine/contact_time_scales.hpp"
 
 namespace dmls::engine {
 
 TimeStepCheck check_time_step(double time_step, const std::vector<Material>& materials,
-                              double min_radius, double impact_speed) {
+                              double min_radius, const ContactModelChoice& contact) {
+  const double impact_speed = contact.impact_speed;
   if (materials.empty() || !(min_radius > 0.0) || !(impact_speed > 0.0) || !(time_step > 0.0)) {
     throw std::invalid_argument("check_time_step needs materials, a radius, a speed and a step");
   }
   TimeStepCheck check;
   check.rayleigh_time = std::numeric_limits<double>::infinity();
   check.collision_time = std::numeric_limits<double>::infinity();
-  for (const Material& m : materials) {
+  const ContactTable table(materials, {}, contact);
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    const Material& m = materials[k];
     check.rayleigh_time = std::min(
         check.rayleigh_time,
         rayleigh_time(min_radius, m.density, m.mechanics_shear_modulus(), m.poisson_ratio));
     const double mass = m.density * 4.0 / 3.0 * std::numbers::pi * std::pow(min_radius, 3);
-    const double modulus = effective_youngs_modulus(m.mechanics_youngs_modulus, m.poisson_ratio,
-                                                    m.mechanics_youngs_modulus, m.poisson_ratio);
+    const auto material = static_cast<std::int32_t>(k);
     check.collision_time =
-        std::min(check.collision_time,
-                 hertz_contact_time(0.5 * min_radius, 0.5 * mass, modulus, impact_speed));
+        std::min(check.collision_time, collision_time(contact, table(material, material),
+                                                      0.5 * min_radius, 0.5 * mass, impact_speed));
   }
   check.fraction = time_step / check.rayleigh_time;
   const std::string numbers = fmt::format(

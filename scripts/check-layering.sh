@@ -22,7 +22,7 @@ optimizer/design  design
 optimizer         optimizer design
 csv               csv
 reports           reports csv
-study/config      config
+study/config      config engine
 study/store       store
 study/simulation  simulation config store engine
 study/validation  validation simulation config store engine

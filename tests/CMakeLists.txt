@@ -8,6 +8,7 @@ set(DMLS_TEST_ENVIRONMENT ENVIRONMENT OMP_NUM_THREADS=1)
 # them under the sanitizers without the rest (CTest label `engine`).
 add_executable(dmls_engine_tests
   engine/test_contact_time_scales.cpp
+  engine/test_contact_models.cpp
   engine/test_dem_system.cpp
   engine/test_thread_governor.cpp
   engine/test_neighbor_list.cpp

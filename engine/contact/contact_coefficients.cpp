@@ -23,7 +23,8 @@ double inverse_shear_term(double youngs, double poisson) {
 }
 
 ContactCoefficients pair_coefficients(const Material& a, const Material& b,
-                                      const ConductanceSettings& conductance) {
+                                      const ConductanceSettings& conductance,
+                                      const ContactModelChoice& contact) {
   ContactCoefficients c;
   c.effective_modulus = effective_youngs_modulus(a.mechanics_youngs_modulus, a.poisson_ratio,
                                                  b.mechanics_youngs_modulus, b.poisson_ratio);
@@ -38,19 +39,21 @@ ContactCoefficients pair_coefficients(const Material& a, const Material& b,
   c.rolling_friction = 0.5 * (a.rolling_friction + b.rolling_friction);
   c.conductivity = mixed_conductivity(a.conductivity, b.conductivity);
   c.overlap_scale = overlap_scale(conductance, c.effective_modulus, c.effective_true_modulus);
+  c.impact_speed = contact.impact_speed;
   return c;
 }
 
 }  // namespace
 
 ContactTable::ContactTable(const std::vector<Material>& materials,
-                           const ConductanceSettings& conductance)
+                           const ConductanceSettings& conductance,
+                           const ContactModelChoice& contact)
     : count_(materials.size()) {
   if (materials.empty()) throw std::invalid_argument("a simulation needs at least one material");
   table_.resize(count_ * count_);
   for (std::size_t a = 0; a < count_; ++a) {
     for (std::size_t b = 0; b < count_; ++b) {
-      table_[a * count_ + b] = pair_coefficients(materials[a], materials[b], conductance);
+      table_[a * count_ + b] = pair_coefficients(materials[a], materials[b], conductance, contact);
     }
   }
 }

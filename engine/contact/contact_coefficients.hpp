@@ -9,10 +9,13 @@
 // default and equals the value itself for like materials). The table also holds what a contact
 // needs to conduct heat (conductance.hpp): the mixed conductivity of the two materials' constant
 // conductivities and the area correction's overlap scale, for the settings it was made with.
+// What a contact model reads of its settings (the impact speed of a Hooke model) is copied in too,
+// so a kernel needs nothing beyond its pair's coefficients.
 
 #include <cstdint>
 #include <vector>
 
+#include "engine/contact/contact_models.hpp"
 #include "engine/material.hpp"
 #include "engine/thermal/conductance.hpp"
 
@@ -27,6 +30,8 @@ struct ContactCoefficients {
   double tangential_damping_scale = 0.0;
   double friction = 0.0;
   double rolling_friction = 0.0;
+  double impact_speed =
+      0.0;  ///< m/s, Hooke's stiffness is matched to Hertz's at (ContactModelChoice)
   double conductivity = 0.0;   ///< mixed_conductivity of the constant conductivities, W/(m K)
   double overlap_scale = 1.0;  ///< true / mechanics overlap, overlap_scale of the settings
 };
@@ -37,7 +42,8 @@ double damping_ratio(double restitution);
 class ContactTable {
  public:
   explicit ContactTable(const std::vector<Material>& materials,
-                        const ConductanceSettings& conductance = {});
+                        const ConductanceSettings& conductance = {},
+                        const ContactModelChoice& contact = {});
 
   const ContactCoefficients& operator()(std::int32_t a, std::int32_t b) const {
     return table_[static_cast<std::size_t>(a) * count_ + static_cast<std::size_t>(b)];

@@ -1,15 +1,24 @@
 #pragma once
 // A granular contact model composed of sub-models, as in LAMMPS' pair_style granular:
-// a normal model (stiffness), a damping model, a tangential model (with history) and a rolling
-// model. GranularModel<...> puts them together at compile time, so a kernel instantiated for one
+// a normal model, a damping model, a tangential model (with history) and a rolling model.
+// GranularModel<...> puts them together at compile time, so a kernel instantiated for one
 // model has no dispatch inside its loop; ContactModel (a variant) is resolved once per kernel.
-// Adding a sub-model means adding one small struct here and one alternative to the variant.
 //
-// Formulas are those LIGGGHTS documents for `model hertz tangential history`:
-//   k_n = 4/3 Y* sqrt(R* d),  S_n = 2 Y* sqrt(R* d),  gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*)
-//   k_t = 8 G* sqrt(R* d),    S_t = 8 G* sqrt(R* d),  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*)
+// Each sub-model is a small struct with the static functions of its siblings. A normal model
+// supplies what the others read (NormalContact: k_n, the damping's S_n, the tangential spring's
+// k_t; its damping factor and sqrt(S_t / S_n)) and what the engine asks of it outside the kernels
+// (the elastic energy of a contact, the duration of a collision, for the time-step check). Its
+// name in the input is an entry of contact_models.hpp, which also composes the variant's
+// alternative from the names. Adding a normal model: its struct here, its alternatives in
+// ContactModel and its entry in contact_models.hpp; nothing else changes.
+//
+// Formulas are those LIGGGHTS documents for `model hertz tangential history` and `model hooke`:
+//   Hertz: k_n = 4/3 Y* a, S_n = 2 Y* a, k_t = S_t = 8 G* a (a = sqrt(R* d)), f = sqrt(5/6)
+//   Hooke: k_n = k_t = S_n = S_t = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5), f = 1
+//   gamma_n = -2 f beta sqrt(S_n m*), gamma_t = -2 f beta sqrt(S_t m*)
 //   F_n = k_n d - gamma_n v_n, F_t = -(k_t s + gamma_t v_t), |F_t| <= mu |F_n|
-// where d is the overlap and s the shear displacement carried from step to step.
+// where d is the overlap, s the shear displacement carried from step to step and V the impact
+// speed Hooke's stiffness is matched to Hertz's at.
 //
 // The pair kernel evaluates several contacts at once in vector registers, which needs bodies
 // without branches (results are selected, not branched to), sub-models inlined (always_inline:
@@ -18,9 +27,13 @@
 // vectoriser).
 
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 #include <variant>
 
 #include "engine/contact/contact_coefficients.hpp"
+#include "engine/contact/contact_models.hpp"
+#include "engine/contact_time_scales.hpp"
 #include "engine/vec3.hpp"
 
 namespace dmls::engine {
@@ -42,49 +55,105 @@ struct ContactForce {
   Vec3 rolling_torque;  ///< on particle i (the partner receives -rolling_torque)
 };
 
-/// Hertz normal stiffness and its damping "stiffness" S_n.
+/// What a normal model supplies to the others for one contact: its stiffness (F_elastic = k_n d),
+/// the "stiffness" S_n its restitution damping scales with, and the stiffness k_t of the
+/// tangential spring (LIGGGHTS: the normal model sets k_t; Mindlin's 8 G* a for Hertz, k_n for
+/// Hooke).
+struct NormalContact {
+  double stiffness = 0.0;
+  double damping_stiffness = 0.0;
+  double tangential_stiffness = 0.0;
+};
+
+/// Hertz's normal model (LIGGGHTS `model hertz`): k_n = 4/3 Y* a, S_n = 2 Y* a, k_t = 8 G* a with
+/// the contact radius a = sqrt(R* d). Its damping factor sqrt(5/6) makes the restitution close
+/// to the material's (Tsuji et al. 1992; not exact, since the Hertz spring is not linear).
 struct HertzNormal {
-  struct Stiffness {
-    double k = 0.0;
-    double s = 0.0;
-    double contact_root = 0.0;  ///< sqrt(R* d)
-  };
-  [[gnu::always_inline]] static Stiffness stiffness(const ContactCoefficients& c, double overlap,
-                                                    double radius) {
+  static constexpr double kDampingFactor = 0.91287092917527690;  ///< sqrt(5/6)
+  [[gnu::always_inline]] static NormalContact contact(const ContactCoefficients& c, double overlap,
+                                                      double radius, double /*mass*/) {
     const double root = std::sqrt(radius * overlap);
-    return {4.0 / 3.0 * c.effective_modulus * root, 2.0 * c.effective_modulus * root, root};
+    return {4.0 / 3.0 * c.effective_modulus * root, 2.0 * c.effective_modulus * root,
+            8.0 * c.effective_shear_modulus * root};
+  }
+  /// sqrt(S_t / S_n) = sqrt(4 G* / Y*), a constant of the material pair.
+  [[gnu::always_inline]] static double tangential_damping_scale(const ContactCoefficients& c) {
+    return c.tangential_damping_scale;
+  }
+  /// U = 8/15 Y* sqrt(R*) d^(5/2), the work of k_n d from 0 to d.
+  static double elastic_energy(const ContactCoefficients& c, double overlap, double radius,
+                               double /*mass*/) {
+    return 8.0 / 15.0 * c.effective_modulus * std::sqrt(radius * overlap) * overlap * overlap;
+  }
+  /// The duration of an elastic collision at `speed` (hertz_contact_time).
+  static double collision_time(const ContactCoefficients& c, double radius, double mass,
+                               double speed) {
+    return hertz_contact_time(radius, mass, c.effective_modulus, speed);
   }
 };
 
-/// Damping -2 sqrt(5/6) beta sqrt(S m*): gives restitution e for Hertz contacts.
-/// The tangential coefficient is the normal one times sqrt(S_t / S_n), a constant of the material
-/// pair (ContactCoefficients::tangential_damping_scale), which spares a square root per contact.
-struct HertzDamping {
-  [[gnu::always_inline]] static double coefficient(const ContactCoefficients& c, double s,
-                                                   double mass) {
-    return -2.0 * std::sqrt(5.0 / 6.0) * c.beta * std::sqrt(s * mass);
+/// Hooke's linear spring (LIGGGHTS `model hooke`): a constant k_n per pair, chosen so that a
+/// collision at the impact speed V reaches Hertz's peak overlap,
+///   k_n = 16/15 sqrt(R*) Y* (15 m* V^2 / (16 sqrt(R*) Y*))^(1/5),
+/// with k_t = k_n and S_n = k_n. Its damping -2 beta sqrt(k_n m*) gives the restitution exactly
+/// and a collision lasts pi / (sqrt(k_n / m*) sqrt(1 - beta^2)) at every speed.
+struct HookeNormal {
+  static constexpr double kDampingFactor = 1.0;
+  [[gnu::always_inline]] static double stiffness(const ContactCoefficients& c, double radius,
+                                                 double mass) {
+    const double root_radius = std::sqrt(radius);
+    const double speed = c.impact_speed;
+    return 16.0 / 15.0 * root_radius * c.effective_modulus *
+           std::pow(15.0 * mass * speed * speed / (16.0 * root_radius * c.effective_modulus), 0.2);
   }
+  [[gnu::always_inline]] static NormalContact contact(const ContactCoefficients& c,
+                                                      double /*overlap*/, double radius,
+                                                      double mass) {
+    const double k = stiffness(c, radius, mass);
+    return {k, k, k};
+  }
+  [[gnu::always_inline]] static double tangential_damping_scale(const ContactCoefficients&) {
+    return 1.0;
+  }
+  static double elastic_energy(const ContactCoefficients& c, double overlap, double radius,
+                               double mass) {
+    return 0.5 * stiffness(c, radius, mass) * overlap * overlap;
+  }
+  static double collision_time(const ContactCoefficients& c, double radius, double mass,
+                               double /*speed*/) {
+    return std::numbers::pi /
+           (std::sqrt(stiffness(c, radius, mass) / mass) * std::sqrt(1.0 - c.beta * c.beta));
+  }
+};
+
+/// Damping that gives the material's restitution e through beta = ln e / sqrt(ln^2 e + pi^2):
+/// gamma_n = -2 f beta sqrt(S_n m*), with the normal model's factor f and S_n. The tangential
+/// coefficient is the normal one times sqrt(S_t / S_n), a constant of the material pair the
+/// normal model supplies, which spares a square root per contact.
+struct RestitutionDamping {
+  template <class Normal>
+  [[gnu::always_inline]] static double coefficient(const ContactCoefficients& c,
+                                                   const NormalContact& n, double mass) {
+    return -2.0 * Normal::kDampingFactor * c.beta * std::sqrt(n.damping_stiffness * mass);
+  }
+  template <class Normal>
   [[gnu::always_inline]] static double tangential(const ContactCoefficients& c,
                                                   double normal_coefficient) {
-    return normal_coefficient * c.tangential_damping_scale;
+    return normal_coefficient * Normal::tangential_damping_scale(c);
   }
 };
 
-/// Mindlin tangential spring with history, viscous damping and a Coulomb limit:
-/// F_t = -(k_t s + gamma_t v_t), and where that exceeds mu |F_n| the contact slides: F_t is
-/// scaled back onto the cone and the spring is set to carry it, s = -F_t / k_t. Setting the
-/// spring from the force alone (LAMMPS also adds gamma_t v_t / k_t) keeps the next step's trial
-/// force opposed to the slip even while k_t grows quickly at the start of a collision; with the
-/// damping folded into the spring, a strongly damped contact can flip the force onto the slip.
-/// S_t = k_t for Mindlin, so the damping is Damping's tangential counterpart of the normal one.
-template <class Damping>
-struct MindlinHistoryTangential {
-  [[gnu::always_inline]] static Vec3 force(const ContactCoefficients& c, double contact_root,
-                                           double normal_damping, const Vec3& slip_velocity,
-                                           const Vec3& normal, double normal_force, double dt,
-                                           Vec3& shear) {
-    const double k = 8.0 * c.effective_shear_modulus * contact_root;
-    const double gamma = Damping::tangential(c, normal_damping);
+/// The tangential spring with history (LIGGGHTS `tangential history`), viscous damping and a
+/// Coulomb limit: F_t = -(k_t s + gamma_t v_t), k_t from the normal model, and where that exceeds
+/// mu |F_n| the contact slides: F_t is scaled back onto the cone and the spring is set to carry
+/// it, s = -F_t / k_t. Setting the spring from the force alone (LAMMPS also adds
+/// gamma_t v_t / k_t) keeps the next step's trial force opposed to the slip even while k_t grows
+/// quickly at the start of a collision; with the damping folded into the spring, a strongly
+/// damped contact can flip the force onto the slip.
+struct HistoryTangential {
+  [[gnu::always_inline]] static Vec3 force(const ContactCoefficients& c, double k, double gamma,
+                                           const Vec3& slip_velocity, const Vec3& normal,
+                                           double normal_force, double dt, Vec3& shear) {
     shear += slip_velocity * dt;
     shear -= normal * dot(shear, normal);  // keep the spring in the current tangent plane
     Vec3 trial = -(shear * k + slip_velocity * gamma);
@@ -98,6 +167,8 @@ struct MindlinHistoryTangential {
     shear = select(slides, trial * (-shrink), shear);
     return select(slides, trial * (shrink * k), trial);
   }
+  /// The energy stored in the spring, 1/2 k_t |s|^2.
+  static double elastic_energy(double k, const Vec3& shear) { return 0.5 * k * norm2(shear); }
 };
 
 struct NoRolling {
@@ -122,6 +193,7 @@ struct ConstantTorqueRolling {
 
 template <class Normal, class Damping, class Tangential, class Rolling>
 struct GranularModel {
+  using NormalModel = Normal;
   static constexpr bool has_rolling = Rolling::enabled;
 
   /// The force of one contact; updates its shear history. Always inlined: it is the body of the
@@ -129,27 +201,69 @@ struct GranularModel {
   [[gnu::always_inline]] static ContactForce evaluate(const ContactCoefficients& c,
                                                       const ContactKinematics& q, double dt,
                                                       Vec3& shear) {
-    const auto stiffness = Normal::stiffness(c, q.overlap, q.effective_radius);
-    const double gamma_n = Damping::coefficient(c, stiffness.s, q.effective_mass);
+    const NormalContact n = Normal::contact(c, q.overlap, q.effective_radius, q.effective_mass);
+    const double gamma_n = Damping::template coefficient<Normal>(c, n, q.effective_mass);
     const double approach = dot(q.relative_velocity, q.normal);
-    const double elastic = stiffness.k * q.overlap;
+    const double elastic = n.stiffness * q.overlap;
     const double normal_force = elastic - gamma_n * approach;
     Vec3 tangential_velocity = q.relative_velocity - q.normal * approach;
     Vec3 slip = tangential_velocity + cross(q.normal, q.spin_sum);
-    Vec3 tangential = Tangential::force(c, stiffness.contact_root, gamma_n, slip, q.normal,
-                                        normal_force, dt, shear);
+    Vec3 tangential = Tangential::force(c, n.tangential_stiffness,
+                                        Damping::template tangential<Normal>(c, gamma_n), slip,
+                                        q.normal, normal_force, dt, shear);
     return {q.normal * normal_force + tangential, tangential,
             Rolling::torque(c, elastic, q.effective_radius, q.relative_spin)};
   }
+
+  /// The energy stored in one contact's normal and tangential springs.
+  static double elastic_energy(const ContactCoefficients& c, double overlap, double radius,
+                               double mass, const Vec3& shear) {
+    const NormalContact n = Normal::contact(c, overlap, radius, mass);
+    return Normal::elastic_energy(c, overlap, radius, mass) +
+           Tangential::elastic_energy(n.tangential_stiffness, shear);
+  }
 };
 
-using HertzMindlin =
-    GranularModel<HertzNormal, HertzDamping, MindlinHistoryTangential<HertzDamping>, NoRolling>;
-using HertzMindlinRolling =
-    GranularModel<HertzNormal, HertzDamping, MindlinHistoryTangential<HertzDamping>,
-                  ConstantTorqueRolling>;
+/// The composition of a normal and a rolling model with the damping and tangential models every
+/// composition shares today (one of each).
+template <class Normal, class Rolling>
+using ComposedModel = GranularModel<Normal, RestitutionDamping, HistoryTangential, Rolling>;
 
-/// The models a simulation can run; chosen once, dispatched once per kernel.
-using ContactModel = std::variant<HertzMindlin, HertzMindlinRolling>;
+/// The models a simulation can run; chosen once (compose_contact_model, contact_models.hpp),
+/// dispatched once per kernel.
+using ContactModel = std::variant<
+    ComposedModel<HertzNormal, NoRolling>, ComposedModel<HertzNormal, ConstantTorqueRolling>,
+    ComposedModel<HookeNormal, NoRolling>, ComposedModel<HookeNormal, ConstantTorqueRolling>>;
+
+/// The composition `choice` names. Constant-torque rolling resistance is compiled in only where
+/// some material pair has rolling friction (`rolling_friction`): with none it would add zero.
+/// A Hooke model needs a positive impact speed (std::invalid_argument otherwise).
+inline ContactModel compose_contact_model(const ContactModelChoice& choice, bool rolling_friction) {
+  const bool rolling = rolling_friction && choice.rolling == RollingModelKind::constant_torque;
+  switch (choice.normal) {
+    case NormalModelKind::hooke:
+      if (!(choice.impact_speed > 0.0)) {
+        throw std::invalid_argument("the Hooke contact model needs a positive impact speed");
+      }
+      if (rolling) return ComposedModel<HookeNormal, ConstantTorqueRolling>{};
+      return ComposedModel<HookeNormal, NoRolling>{};
+    case NormalModelKind::hertz:
+      break;
+  }
+  if (rolling) return ComposedModel<HertzNormal, ConstantTorqueRolling>{};
+  return ComposedModel<HertzNormal, NoRolling>{};
+}
+
+/// The duration of a collision of two bodies of effective radius R* and mass m* at `speed`
+/// under `choice`'s normal model and damping (Hertz: elastic; Hooke: damped, at any speed).
+inline double collision_time(const ContactModelChoice& choice, const ContactCoefficients& c,
+                             double radius, double mass, double speed) {
+  return std::visit(
+      [&](const auto& model) {
+        using Normal = typename std::decay_t<decltype(model)>::NormalModel;
+        return Normal::collision_time(c, radius, mass, speed);
+      },
+      compose_contact_model(choice, false));
+}
 
 }  // namespace dmls::engine

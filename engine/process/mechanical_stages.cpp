@@ -61,6 +61,7 @@ DemSettings ProcessRun::mechanics_settings(FarWall far) const {
   s.conduction = spec_.mechanics_conduction && !has_conductivity_table(spec_.materials) &&
                  !isothermal(particles_, spec_.bed);
   s.conductance = spec_.conductance;
+  s.contact = spec_.contact;
   s.sintering_temperature = spec_.thermal.sintering_temperature;
   return s;
 }

@@ -15,6 +15,7 @@
 #include "engine/laser/rosenthal.hpp"
 #include "engine/laser/scan_path.hpp"
 #include "engine/material.hpp"
+#include "engine/contact/contact_models.hpp"
 #include "engine/thermal/conductance.hpp"
 #include "engine/thermal/thermal_solver.hpp"
 #include "engine/walls/triangle_mesh.hpp"
@@ -121,6 +122,7 @@ struct ProcessSpec {
   int layers = 1;
   double gravity = 9.81;
   double mechanics_step = 5e-7;  ///< s
+  ContactModelChoice contact;    ///< the contact sub-models of deposit and recoat
   /// Thermal-only stages: this step (sub-stepped if unstable) or, unset, the stable step times
   /// thermal_safety.
   std::optional<double> thermal_step;

@@ -268,6 +268,7 @@ bool makes_the_bed(const Config& c, const std::string& name) {
     return static_cast<std::size_t>(std::stoul(name.substr(6))) <= mechanical;
   }
   if (starts_with(name, "wall[")) return true;  // the walls of every deposit and recoat
+  if (starts_with(name, "contact.")) return true;
   for (const char* key :
        {"material.preset", "material.density", "material.mechanics_youngs_modulus",
         "material.poisson_ratio", "material.restitution", "material.friction",

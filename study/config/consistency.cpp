@@ -232,6 +232,17 @@ class Rules {
     }
   }
 
+  /// The area correction rescales a Hertz overlap by (Y*_soft / Y*_true)^(2/3), the ratio of two
+  /// Hertz overlaps under one load; a Hooke spring's overlap under that load is another.
+  void contact_model() {
+    if (config_.text("contact.normal") == "hooke" && config_.flag("thermal.area_correction")) {
+      fail("thermal.area_correction", "contact.normal",
+           "rescales a Hertz overlap to the true modulus, but contact.normal = \"hooke\" makes "
+           "linear-spring overlaps; set thermal.area_correction = false (the contact area then "
+           "follows the spring's overlap) or contact.normal = \"hertz\"");
+    }
+  }
+
   /// With material.temperature_dependent on, each property has a table: the file's or the
   /// preset's (the loader fills the preset's; a preset without one leaves the keys unset).
   void temperature_tables() {
@@ -614,6 +625,7 @@ class Rules {
     temperature_tables();
     stages();
     heat_paths();
+    contact_model();
     if (config_.is_calibration()) calibration();
     if (config_.is_campaign()) {
       design();

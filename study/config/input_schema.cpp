@@ -1,8 +1,11 @@
 // The declaration of every input key. docs/input-reference.md is generated from this file
 // (`dmls-study reference`); a test fails when the committed reference is out of date.
 
+#include <fmt/format.h>
+
 #include <numbers>
 
+#include "engine/contact/contact_models.hpp"
 #include "key_builder.hpp"
 #include "material_presets.hpp"
 #include "response_catalogue.hpp"
@@ -20,6 +23,11 @@ std::vector<Section> sections() {
       {"powder", "Particle size distribution of the powder.", false, "", false},
       {"bed", "Build plate, bed walls and the powder layer.", false, "", false},
       {"laser", "Beam, heat source model and scan path.", false, "", false},
+      {"contact",
+       "The contact model of deposit and recoat, composed of sub-models chosen by name (as "
+       "LIGGGHTS' `model ... tangential ... rolling_friction ...`). The material's moduli, "
+       "restitution and friction are its coefficients.",
+       false, "", false},
       {"thermal", "Heat paths, conduction and the melting model.", false, "", false},
       {"atmosphere", "The gas in the powder's pores (the gas heat path).", false, "", false},
       {"time", "Time steps of the mechanical and thermal integration.", false, "", false},
@@ -353,6 +361,36 @@ std::vector<KeySpec> laser_keys() {
           .non_negative()
           .fallback(0.15e-3)
           .doc("distance between the scan rectangle and the bed walls"),
+  };
+}
+
+/// The choices of a contact sub-model family, from the engine's registry, and their summaries for
+/// the key's description.
+template <class Family>
+KeyBuilder sub_model_key(std::string name, const Family& family, std::string what) {
+  std::string doc = what + ":";
+  for (const auto& entry : family) {
+    doc +=
+        fmt::format(" {} = {}{}", entry.name, entry.summary, &entry == &family.back() ? "" : ";");
+  }
+  return key(std::move(name))
+      .choice(engine::sub_model_names(family))
+      .fallback(std::string(family.front().name))
+      .doc(std::move(doc));
+}
+
+std::vector<KeySpec> contact_keys() {
+  return {
+      sub_model_key("contact.normal", engine::kNormalModels, "normal force"),
+      sub_model_key("contact.damping", engine::kDampingModels, "normal and tangential damping"),
+      sub_model_key("contact.tangential", engine::kTangentialModels, "tangential force"),
+      sub_model_key("contact.rolling", engine::kRollingModels, "rolling resistance"),
+      key("contact.impact_speed")
+          .quantity("m/s")
+          .positive()
+          .fallback(0.1)
+          .doc("typical impact speed of the powder (falling a few tenths of a millimetre): the "
+               "time-step check's collision, and where a hooke spring has Hertz's peak overlap"),
   };
 }
 
@@ -861,8 +899,8 @@ std::vector<KeySpec> campaign_keys() {
 std::vector<KeySpec> all_keys() {
   std::vector<KeySpec> keys;
   for (auto part :
-       {material_keys(), powder_keys(), bed_keys(), laser_keys(), thermal_keys(), atmosphere_keys(),
-        time_and_output_keys(), stage_keys(), wall_keys(), campaign_keys()}) {
+       {material_keys(), powder_keys(), bed_keys(), laser_keys(), contact_keys(), thermal_keys(),
+        atmosphere_keys(), time_and_output_keys(), stage_keys(), wall_keys(), campaign_keys()}) {
     keys.insert(keys.end(), part.begin(), part.end());
   }
   return keys;

@@ -154,17 +154,26 @@ std::vector<engine::StageSpec> stages(const Config& c) {
   return list;
 }
 
+engine::ContactModelChoice contact(const Config& c) {
+  engine::ContactModelChoice choice;
+  choice.normal = engine::sub_model(engine::kNormalModels, c.text("contact.normal"));
+  choice.damping = engine::sub_model(engine::kDampingModels, c.text("contact.damping"));
+  choice.tangential = engine::sub_model(engine::kTangentialModels, c.text("contact.tangential"));
+  choice.rolling = engine::sub_model(engine::kRollingModels, c.text("contact.rolling"));
+  choice.impact_speed = c.real("contact.impact_speed");
+  return choice;
+}
+
 engine::TimeStepCheck mechanics_step(const Config& c, engine::ProcessSpec& spec) {
   const double radius = 0.5 * smallest_diameter(c);
-  constexpr double kImpactSpeed = 0.1;  // a powder falling a few tenths of a millimetre
   const double chosen =
       c.optional_real("time.step")
           .value_or(
               kRayleighFraction *
-              engine::check_time_step(1.0, spec.materials, radius, kImpactSpeed).rayleigh_time);
+              engine::check_time_step(1.0, spec.materials, radius, spec.contact).rayleigh_time);
   spec.mechanics_step = chosen;
   engine::TimeStepCheck check =
-      engine::check_time_step(chosen, spec.materials, radius, kImpactSpeed);
+      engine::check_time_step(chosen, spec.materials, radius, spec.contact);
   if (check.verdict == engine::TimeStepCheck::Verdict::refuse && !c.flag("time.force_step")) {
     config::reject_at(c, "time.step",
                       check.message + " (set time.force_step = true to run anyway)");
@@ -283,6 +292,7 @@ ProcessSetup process_setup(const Config& c) {
   ProcessSetup setup;
   engine::ProcessSpec& spec = setup.spec;
   spec.materials = {material(c)};
+  spec.contact = contact(c);
   spec.bed = {c.real("bed.length"),
               c.real("bed.width"),
               c.real("bed.height"),

@@ -1,10 +1,12 @@
 #include "impact_experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "engine/contact/granular_model.hpp"
 #include "engine/contact_time_scales.hpp"
 #include "engine/dem_system.hpp"
 
@@ -29,10 +31,11 @@ engine::Particles bodies(const ImpactSetup& s, double gap) {
   return p;
 }
 
-engine::DemSettings settings_for(const ImpactSetup& s, double hertz_time) {
+engine::DemSettings settings_for(const ImpactSetup& s, double model_time) {
   engine::DemSettings settings;
   settings.gravity = {};
-  settings.time_step = hertz_time / s.steps_per_collision;
+  settings.time_step = model_time / s.steps_per_collision;
+  settings.contact = s.contact;
   settings.skin = s.radius;
   settings.rebuilds_between_sorts = 0;  // keep body 0 in slot 0
   return settings;
@@ -48,9 +51,14 @@ ImpactResult run_impact(const ImpactSetup& s) {
       s.material.mechanics_youngs_modulus, s.material.poisson_ratio);
   const bool pair = s.target == Target::sphere;
   ImpactResult result;
-  result.hertz_time = engine::hertz_contact_time(pair ? 0.5 * s.radius : s.radius,
-                                                 pair ? 0.5 * mass : mass, modulus, s.normal_speed);
-  const engine::DemSettings settings = settings_for(s, result.hertz_time);
+  const double effective_radius = pair ? 0.5 * s.radius : s.radius;
+  const double effective_mass = pair ? 0.5 * mass : mass;
+  result.hertz_time =
+      engine::hertz_contact_time(effective_radius, effective_mass, modulus, s.normal_speed);
+  result.model_time =
+      engine::collision_time(s.contact, engine::ContactTable({s.material}, {}, s.contact)(0, 0),
+                             effective_radius, effective_mass, s.normal_speed);
+  const engine::DemSettings settings = settings_for(s, result.model_time);
   const double gap = 2.0 * s.normal_speed * settings.time_step;
   std::vector<engine::Wall> walls;
   if (!pair) walls.push_back({engine::PlaneWall({0, 0, 0}, {0, 0, 1}), {}, kForever, 0});
@@ -61,6 +69,10 @@ ImpactResult run_impact(const ImpactSetup& s) {
   for (std::int64_t step = 0; step < 100 * static_cast<std::int64_t>(s.steps_per_collision);
        ++step) {
     system.step();
+    const engine::Particles& p = system.particles();
+    const double overlap =
+        pair ? 2.0 * s.radius - norm(p.position[0] - p.position[1]) : s.radius - p.position[0].z;
+    result.max_overlap = std::max(result.max_overlap, overlap);
     const bool touching = system.contacts() + system.wall_contacts() > 0;
     touching_steps += touching ? 1 : 0;
     touched = touched || touching;

@@ -314,13 +314,15 @@ TEST(DemSystem, AMovingWallMeetsEveryParticleInItsPath) {
 TEST(TimeStepCheck, WarnsAbove20AndRefusesAbove100PercentOfTheRayleighTime) {
   const Material m = soft_steel();
   // Rayleigh time of 30 um 15-5 PH spheres at 5 MPa: 3.24e-6 s.
-  EXPECT_EQ(check_time_step(5e-7, {m}, 15e-6, 0.1).verdict, TimeStepCheck::Verdict::fine);
-  EXPECT_EQ(check_time_step(1e-6, {m}, 15e-6, 0.1).verdict, TimeStepCheck::Verdict::warn);
-  const TimeStepCheck refused = check_time_step(4e-6, {m}, 15e-6, 0.1);
+  EXPECT_EQ(check_time_step(5e-7, {m}, 15e-6, {.impact_speed = 0.1}).verdict,
+            TimeStepCheck::Verdict::fine);
+  EXPECT_EQ(check_time_step(1e-6, {m}, 15e-6, {.impact_speed = 0.1}).verdict,
+            TimeStepCheck::Verdict::warn);
+  const TimeStepCheck refused = check_time_step(4e-6, {m}, 15e-6, {.impact_speed = 0.1});
   EXPECT_EQ(refused.verdict, TimeStepCheck::Verdict::refuse);
   EXPECT_NEAR(refused.rayleigh_time, 3.2428e-6, 1e-9);
   EXPECT_NE(refused.message.find("Rayleigh"), std::string::npos);
-  EXPECT_THROW(check_time_step(0.0, {m}, 15e-6, 0.1), std::invalid_argument);
+  EXPECT_THROW(check_time_step(0.0, {m}, 15e-6, {.impact_speed = 0.1}), std::invalid_argument);
 }
 
 }  // namespace
