@@ -40,6 +40,7 @@ add_executable(dmls_input_store_tests
   config/test_heat_path_keys.cpp
   config/test_plausibility.cpp
   config/test_wall_keys.cpp
+  config/test_contact_keys.cpp
   campaign/test_campaign_store.cpp
 )
 target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)

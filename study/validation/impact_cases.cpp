@@ -104,8 +104,12 @@ ValidationReport contact_duration_case(Size size) {
     }
     // Hooke, matched to Hertz at 0.1 m/s: at that speed the peak overlap is Hertz's; at every
     // speed, elastic or damped, the collision lasts half the oscillator's damped period.
+    // (Not at 3 m/s: the linear spring's overlap grows as v, Hertz's as v^(4/5), and at 30 times
+    // the matching speed it would exceed half a radius.)
+    const std::vector<double> hooke_speeds =
+        size == Size::full ? std::vector<double>{0.01, 0.1, 1.0} : std::vector<double>{0.05, 1.0};
     for (const double e : {1.0, 0.5}) {
-      for (const double speed : speeds) {
+      for (const double speed : hooke_speeds) {
         ImpactSetup setup;
         setup.target = target;
         setup.material = softened_powder(e, 0.0);
