@@ -34,6 +34,7 @@ add_library(dmls_study STATIC
   campaign/surrogate_tables.cpp
   config/config.cpp
   config/consistency.cpp
+  config/smallest_particle.cpp
   config/diagnostic.cpp
   config/input_schema.cpp
   config/listing.cpp

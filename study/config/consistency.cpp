@@ -13,6 +13,7 @@
 #include "config/assignments.hpp"
 #include "config/material_presets.hpp"
 #include "config/name_list.hpp"
+#include "config/smallest_particle.hpp"
 
 namespace dmls::config {
 
@@ -118,27 +119,15 @@ class Rules {
   /// A layer thinner than the smallest particle the powder can hold is swept off whole by the
   /// recoat (a layer thinner than only the largest is legitimate and warned about when it runs).
   void layer_holds_powder() {
-    if (config_.has_value("powder.file") || !recoats()) return;
-    const std::string distribution = config_.text("powder.distribution");
-    std::string smallest_key = "powder.diameter";
-    double smallest = config_.real("powder.diameter");
-    if (distribution == "table") {
-      if (!config_.has_value("powder.table_diameters")) return;
-      const auto& diameters = config_.real_list("powder.table_diameters");
-      if (diameters.empty()) return;
-      smallest_key = "powder.table_diameters";
-      smallest = *std::min_element(diameters.begin(), diameters.end());
-    } else if (distribution != "mono") {
-      if (!config_.has_value("powder.diameter_min")) return;
-      smallest_key = "powder.diameter_min";
-      smallest = config_.real("powder.diameter_min");
-    }
+    if (!recoats()) return;
+    const std::optional<SmallestParticle> smallest = smallest_particle(config_);
+    if (!smallest) return;
     const double layer = config_.real("bed.layer_thickness");
-    if (layer >= smallest) return;
-    fail("bed.layer_thickness", smallest_key,
+    if (layer >= smallest->diameter) return;
+    fail("bed.layer_thickness", smallest->key,
          fmt::format("the layer ({:.6g} m) is thinner than the smallest particle ({} = {:.6g} m): "
                      "the recoat would sweep every particle off",
-                     layer, smallest_key, smallest));
+                     layer, smallest->rule, smallest->diameter));
   }
 
   /// Whether the cycle has a recoat (the default cycle has).

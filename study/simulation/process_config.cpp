@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "config/input_file.hpp"
+#include "config/smallest_particle.hpp"
 #include "engine/contact_time_scales.hpp"
 #include "engine/io/particle_checks.hpp"
 #include "engine/io/particle_csv.hpp"
@@ -84,21 +85,6 @@ engine::SizeDistribution sizes(const Config& c) {
   }
 }
 
-/// The smallest diameter the powder holds in practice: the time step must resolve it.
-double smallest_diameter(const Config& c) {
-  const std::string& kind = c.text("powder.distribution");
-  const double d = c.real("powder.diameter");
-  double smallest = d;
-  if (kind == "normal") smallest = d - 3.0 * c.real("powder.diameter_sd");
-  if (kind == "lognormal") smallest = d * std::exp(-3.0 * c.real("powder.log_sd"));
-  if (kind == "table") {
-    const auto& list = c.real_list("powder.table_diameters");
-    smallest = *std::min_element(list.begin(), list.end());
-  }
-  if (auto low = c.optional_real("powder.diameter_min")) smallest = std::max(smallest, *low);
-  return smallest > 0.0 ? smallest : 0.1 * d;
-}
-
 engine::LaserSpec laser(const Config& c) {
   engine::LaserSpec s;
   const std::string& source = c.text("laser.source");
@@ -165,7 +151,9 @@ engine::ContactModelChoice contact(const Config& c) {
 }
 
 engine::TimeStepCheck mechanics_step(const Config& c, engine::ProcessSpec& spec) {
-  const double radius = 0.5 * smallest_diameter(c);
+  // A powder from a file is checked by the particles it holds when the run starts.
+  const std::optional<config::SmallestParticle> smallest = config::smallest_particle(c);
+  const double radius = 0.5 * (smallest ? smallest->diameter : c.real("powder.diameter"));
   const double chosen =
       c.optional_real("time.step")
           .value_or(
