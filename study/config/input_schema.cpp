@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "engine/contact/contact_models.hpp"
+#include "engine/thermal/gas.hpp"
 #include "key_builder.hpp"
 #include "material_presets.hpp"
 #include "response_catalogue.hpp"
@@ -443,10 +444,17 @@ std::vector<KeySpec> thermal_keys() {
   };
 }
 
+/// "vacuum" (no gas path, the reference model) and every gas the engine has properties of.
+std::vector<std::string> gas_choices() {
+  std::vector<std::string> names{"vacuum"};
+  for (const engine::Gas& gas : engine::gas_presets()) names.emplace_back(gas.name);
+  return names;
+}
+
 std::vector<KeySpec> atmosphere_keys() {
   return {
       key("atmosphere.gas")
-          .choice({"vacuum", "argon", "nitrogen", "helium"})
+          .choice(gas_choices())
           .fallback(std::string("vacuum"))
           .doc("gas filling the pores (conductivity k(T) in docs/process-model.md); vacuum: no gas "
                "path, the reference model"),
