@@ -42,11 +42,15 @@ struct PowderSpec {
   double initial_temperature = 294.16;
 };
 
+// The settings a user chooses have no default here: the input schema holds them
+// (study/config/input_schema.cpp, the `[[stage]]` keys), and a stage left unset is refused by
+// check_process_spec.
+
 /// Pour the layer's powder (with an excess for the recoater to remove) and let it settle until
 /// the RMS particle speed falls below settle_speed, or max_duration has passed.
 struct DepositSpec {
-  double settle_speed = 1e-3;
-  double max_duration = 0.05;
+  double settle_speed = std::numeric_limits<double>::quiet_NaN();  ///< m/s
+  double max_duration = std::numeric_limits<double>::quiet_NaN();  ///< s
   /// Poured solid volume over the layer's volume times a random packing fraction of 0.6: what
   /// the blade has to spare. 1.3 leaves a full layer after the sweep.
   double excess = 1.3;
@@ -55,7 +59,7 @@ struct DepositSpec {
 /// A blade whose lower edge is at the layer height sweeps the bed along +x and pushes what lies
 /// above it over the far wall; then the bed settles (same criterion as deposit).
 struct RecoatSpec {
-  double blade_speed = 0.1;
+  double blade_speed = std::numeric_limits<double>::quiet_NaN();  ///< m/s
   /// Looser than a deposit's: a few surface particles keep rolling on a frictional bed without
   /// rolling resistance long after the sweep.
   double settle_speed = 2e-3;
@@ -108,7 +112,7 @@ struct LaserSpec {
 
 /// Conduction only, for `duration`.
 struct HoldSpec {
-  double duration = 1e-3;
+  double duration = std::numeric_limits<double>::quiet_NaN();  ///< s
 };
 
 using StageSpec = std::variant<DepositSpec, RecoatSpec, LaserSpec, HoldSpec>;

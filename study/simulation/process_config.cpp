@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "config/input_file.hpp"
+#include "config/schema.hpp"
 #include "config/smallest_particle.hpp"
 #include "engine/contact_time_scales.hpp"
 #include "engine/io/particle_checks.hpp"
@@ -119,23 +120,32 @@ engine::LaserSpec laser(const Config& c) {
   return s;
 }
 
-engine::StageSpec stage(const Config& c, std::size_t i) {
-  const auto key = [&](const char* leaf) { return config::entry_key("stage", i, leaf); };
-  const std::string& type = c.text(key("type"));
+/// A stage of `type` whose settings `real(leaf)` gives.
+template <class Real>
+engine::StageSpec stage_of_type(const Config& c, const std::string& type, Real&& real) {
   if (type == "deposit") {
-    return engine::DepositSpec{.settle_speed = c.real(key("settle_speed")),
-                               .max_duration = c.real(key("max_duration"))};
+    return engine::DepositSpec{.settle_speed = real("settle_speed"),
+                               .max_duration = real("max_duration")};
   }
-  if (type == "recoat") return engine::RecoatSpec{.blade_speed = c.real(key("blade_speed"))};
-  if (type == "hold") return engine::HoldSpec{.duration = c.real(key("duration"))};
+  if (type == "recoat") return engine::RecoatSpec{.blade_speed = real("blade_speed")};
+  if (type == "hold") return engine::HoldSpec{.duration = real("duration")};
   return laser(c);
 }
 
 std::vector<engine::StageSpec> stages(const Config& c) {
   std::vector<engine::StageSpec> list;
-  for (std::size_t i = 1; i <= c.entries("stage"); ++i) list.push_back(stage(c, i));
-  if (list.empty()) {
-    list = {engine::DepositSpec{}, engine::RecoatSpec{}, laser(c), engine::HoldSpec{}};
+  for (std::size_t i = 1; i <= c.entries("stage"); ++i) {
+    list.push_back(stage_of_type(
+        c, c.text(config::entry_key("stage", i, "type")),
+        [&](const char* leaf) { return c.real(config::entry_key("stage", i, leaf)); }));
+  }
+  if (!list.empty()) return list;
+  // The reference cycle, each stage with the schema's defaults of the [[stage]] keys.
+  for (const char* type : {"deposit", "recoat", "laser", "hold"}) {
+    list.push_back(stage_of_type(c, type, [](const char* leaf) {
+      return std::get<double>(
+          *config::input_schema().find_key(std::string("stage.") + leaf)->default_value);
+    }));
   }
   return list;
 }

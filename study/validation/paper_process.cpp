@@ -64,8 +64,10 @@ engine::ProcessSpec reference_process(Size size) {
   laser.spot_diameter = 300e-6;
   laser.scan.hatch = 0.1e-3;
   laser.scan.speed = 0.8;
-  spec.stages = {engine::DepositSpec{}, engine::RecoatSpec{}, laser,
-                 engine::HoldSpec{.duration = 1e-3}};
+  // The reference cycle of the input (its `[[stage]]` defaults): settle to 1 mm/s within 50 ms,
+  // a blade at 100 mm/s, a hold of 1 ms.
+  spec.stages = {engine::DepositSpec{.settle_speed = 1e-3, .max_duration = 0.05},
+                 engine::RecoatSpec{.blade_speed = 0.1}, laser, engine::HoldSpec{.duration = 1e-3}};
   return spec;
 }
 

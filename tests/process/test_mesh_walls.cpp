@@ -173,7 +173,7 @@ TEST(MeshWalls, ABladeMustStartAtTheNearEndAtTheLayersTopAcrossTheBed) {
   spec.mesh_walls = {{blade, WallMotion::blade}, {blade, WallMotion::blade}};
   EXPECT_NE(refusal(spec).find("2 walls are the recoater's blade"), std::string::npos);
   spec.mesh_walls = {{blade, WallMotion::blade}};
-  spec.stages = {DepositSpec{}};
+  spec.stages = {DepositSpec{.settle_speed = 1e-3, .max_duration = 0.05}};
   EXPECT_EQ(refusal(spec), "a blade wall is given but no stage recoats");
 }
 

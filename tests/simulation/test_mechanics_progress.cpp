@@ -26,7 +26,8 @@ TEST(MechanicsProgress, SaysWhereTheStageIsAndBoundsTheTimeLeft) {
 
 TEST(MechanicsProgress, FollowsTheMechanicalStagesOnlyAndRestartsAtEachStage) {
   engine::ProcessSpec spec;
-  spec.stages = {engine::DepositSpec{}, engine::RecoatSpec{}, engine::LaserSpec{}};
+  spec.stages = {engine::DepositSpec{.settle_speed = 1e-3, .max_duration = 0.05},
+                 engine::RecoatSpec{.blade_speed = 0.1}, engine::LaserSpec{}};
   std::vector<std::string> lines;
   MechanicsProgress progress(
       spec, [&](const std::string& l) { lines.push_back(l); }, std::chrono::seconds(0));
@@ -52,7 +53,7 @@ TEST(MechanicsProgress, FollowsTheMechanicalStagesOnlyAndRestartsAtEachStage) {
   at(1, 3e-3, "recoat");
   ASSERT_EQ(lines.size(), 2u);
   // The recoat's limit: the sweep over the bed at the blade's speed, then its settling.
-  const engine::RecoatSpec recoat;
+  const auto& recoat = std::get<engine::RecoatSpec>(spec.stages[1]);
   const double limit = spec.bed.length / recoat.blade_speed + recoat.max_settle;
   EXPECT_NE(lines[1].find(fmt::format("1 of at most {:.3g} ms", 1e3 * limit)), std::string::npos)
       << lines[1];
@@ -63,7 +64,7 @@ TEST(MechanicsProgress, FollowsTheMechanicalStagesOnlyAndRestartsAtEachStage) {
 
 TEST(MechanicsProgress, WritesAtMostOneLinePerInterval) {
   engine::ProcessSpec spec;
-  spec.stages = {engine::DepositSpec{}};
+  spec.stages = {engine::DepositSpec{.settle_speed = 1e-3, .max_duration = 0.05}};
   int lines = 0;
   MechanicsProgress progress(
       spec, [&](const std::string&) { ++lines; }, std::chrono::hours(1));
