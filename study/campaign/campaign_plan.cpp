@@ -46,12 +46,21 @@ std::string exact_text(const config::Value& v) {
       v);
 }
 
-/// FNV-1a over the names and values of the settings `include` selects.
+/// Whether `s` holds its key's default: such a setting is the same input set or unset.
+bool at_default(const config::Setting& s) {
+  return s.spec != nullptr && s.spec->default_value && s.value &&
+         *s.value == *s.spec->default_value && s.content_digest.empty();
+}
+
+/// FNV-1a over the names and values of the settings `include` selects. A setting at its key's
+/// default counts as unset, so that a key added with a default (a new model's choice, whose
+/// default is the old behaviour) leaves the stores made before it usable, and writing a default
+/// out changes nothing.
 template <class Include>
 std::string fingerprint(const Config& c, Include&& include) {
   std::uint64_t hash = 1469598103934665603ULL;
   for (const config::Setting& s : c.settings()) {
-    if (!include(s.name)) continue;
+    if (!include(s.name) || at_default(s)) continue;
     // A file the run reads (particles, a wall's mesh) counts by its content, digested when the
     // input was loaded: an edited file under the same name is another input.
     const std::string text =

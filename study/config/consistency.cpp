@@ -121,13 +121,13 @@ class Rules {
   void layer_holds_powder() {
     if (!recoats()) return;
     const std::optional<SmallestParticle> smallest = smallest_particle(config_);
-    if (!smallest) return;
+    if (!smallest || !smallest->bound) return;
     const double layer = config_.real("bed.layer_thickness");
-    if (layer >= smallest->diameter) return;
-    fail("bed.layer_thickness", smallest->key,
+    if (layer >= *smallest->bound) return;
+    fail("bed.layer_thickness", smallest->bound_key,
          fmt::format("the layer ({:.6g} m) is thinner than the smallest particle ({} = {:.6g} m): "
                      "the recoat would sweep every particle off",
-                     layer, smallest->rule, smallest->diameter));
+                     layer, smallest->bound_key, *smallest->bound));
   }
 
   /// Whether the cycle has a recoat (the default cycle has).

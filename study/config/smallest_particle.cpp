@@ -9,27 +9,31 @@ std::optional<SmallestParticle> smallest_particle(const Config& c) {
   if (c.has_value("powder.file") || !c.has_value("powder.diameter")) return std::nullopt;
   const std::string& kind = c.text("powder.distribution");
   const double d = c.real("powder.diameter");
-  SmallestParticle smallest{d, "powder.diameter", "powder.diameter"};
-  const auto needs = [&](const char* key) { return !c.has_value(key); };
-  if (kind == "normal") {
-    if (needs("powder.diameter_sd")) return std::nullopt;
-    smallest = {d - 3.0 * c.real("powder.diameter_sd"), "powder.diameter_sd",
-                "powder.diameter - 3 powder.diameter_sd"};
-  } else if (kind == "lognormal") {
-    if (needs("powder.log_sd")) return std::nullopt;
-    smallest = {d * std::exp(-3.0 * c.real("powder.log_sd")), "powder.log_sd",
-                "powder.diameter exp(-3 powder.log_sd)"};
+  SmallestParticle smallest{d, d, "powder.diameter"};
+  if (kind == "normal" || kind == "lognormal") {
+    const char* spread = kind == "normal" ? "powder.diameter_sd" : "powder.log_sd";
+    if (!c.has_value(spread)) return std::nullopt;
+    smallest.typical =
+        kind == "normal" ? d - 3.0 * c.real(spread) : d * std::exp(-3.0 * c.real(spread));
+    smallest.bound.reset();
+    smallest.bound_key.clear();
   } else if (kind == "table") {
-    if (needs("powder.table_diameters") || c.real_list("powder.table_diameters").empty())
+    if (!c.has_value("powder.table_diameters") || c.real_list("powder.table_diameters").empty())
       return std::nullopt;
     const auto& list = c.real_list("powder.table_diameters");
-    smallest = {*std::min_element(list.begin(), list.end()), "powder.table_diameters",
-                "powder.table_diameters"};
+    smallest.typical = *std::min_element(list.begin(), list.end());
+    smallest.bound = smallest.typical;
+    smallest.bound_key = "powder.table_diameters";
   }
-  if (c.has_value("powder.diameter_min") && c.real("powder.diameter_min") >= smallest.diameter) {
-    smallest = {c.real("powder.diameter_min"), "powder.diameter_min", "powder.diameter_min"};
+  if (c.has_value("powder.diameter_min")) {
+    const double low = c.real("powder.diameter_min");
+    smallest.typical = std::max(smallest.typical, low);
+    if (!smallest.bound) {  // a truncated normal or lognormal
+      smallest.bound = low;
+      smallest.bound_key = "powder.diameter_min";
+    }
   }
-  if (!(smallest.diameter > 0.0)) smallest.diameter = 0.1 * d;
+  if (!(smallest.typical > 0.0)) smallest.typical = 0.1 * d;
   return smallest;
 }
 

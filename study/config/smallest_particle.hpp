@@ -1,7 +1,7 @@
 #pragma once
-// The smallest particle a powder holds in practice, from its size keys: the one definition that
-// the time step (which must resolve its collisions) and the rule that a recoated layer must hold
-// powder both use.
+// The smallest particles of a powder, from its size keys, in one place: the least diameter the
+// time step must resolve, and the least the distribution can hold at all, which a recoated layer
+// must not be thinner than.
 
 #include <optional>
 #include <string>
@@ -11,15 +11,18 @@
 namespace dmls::config {
 
 struct SmallestParticle {
-  double diameter = 0.0;  ///< m
-  std::string key;        ///< the key that sets it, for a refusal to point at
-  std::string rule;       ///< how it follows from `key`, for the refusal's text
+  /// The smallest diameter the powder holds in practice (the time step resolves its collisions):
+  /// the mono diameter, the table's least, three standard deviations below a normal or lognormal
+  /// mean, never below powder.diameter_min; a tenth of the mean if that would be zero or less.
+  double typical = 0.0;
+  /// The least diameter the distribution can hold at all, where it has one: the mono diameter,
+  /// the table's least, powder.diameter_min; a normal or lognormal without it has none.
+  std::optional<double> bound;
+  std::string bound_key;  ///< the key that sets `bound`, for a refusal to point at
 };
 
-/// The smallest diameter of the powder's distribution: the mono diameter, the table's least,
-/// three standard deviations below the mean (normal, lognormal), never below
-/// powder.diameter_min; a tenth of the mean if that would be zero or less. Unset when a key it
-/// needs is missing (the consistency rules report those) or the powder comes from a file.
+/// Unset when the powder comes from a file or a key the distribution needs is missing (the
+/// consistency rules report those).
 std::optional<SmallestParticle> smallest_particle(const Config& c);
 
 }  // namespace dmls::config

@@ -161,9 +161,9 @@ engine::ContactModelChoice contact(const Config& c) {
 }
 
 engine::TimeStepCheck mechanics_step(const Config& c, engine::ProcessSpec& spec) {
-  // A powder from a file is checked by the particles it holds when the run starts.
+  // A powder from a file has no size keys: the step is chosen for powder.diameter.
   const std::optional<config::SmallestParticle> smallest = config::smallest_particle(c);
-  const double radius = 0.5 * (smallest ? smallest->diameter : c.real("powder.diameter"));
+  const double radius = 0.5 * (smallest ? smallest->typical : c.real("powder.diameter"));
   const double chosen =
       c.optional_real("time.step")
           .value_or(

@@ -70,6 +70,12 @@ TEST(ContactKeys, HookeWithTheHertzAreaCorrectionIsRefusedAtItsLine) {
 }
 
 TEST(ContactKeys, TheContactModelMakesAnotherBed) {
+  // A key at its default is the same input as no key: the stores made before [contact] existed
+  // keep their beds and their points.
+  EXPECT_EQ(campaign::bed_fingerprint(parse("[contact]\nnormal = \"hertz\"\n")),
+            campaign::bed_fingerprint(parse("")));
+  EXPECT_EQ(campaign::inputs_fingerprint(parse("[contact]\nimpact_speed = \"100 mm/s\"\n")),
+            campaign::inputs_fingerprint(parse("")));
   EXPECT_NE(campaign::bed_fingerprint(parse(kHooke)),
             campaign::bed_fingerprint(parse("[thermal]\narea_correction = false\n")));
   EXPECT_NE(campaign::bed_fingerprint(parse("[contact]\nimpact_speed = \"0.2 m/s\"\n")),

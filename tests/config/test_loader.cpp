@@ -319,12 +319,6 @@ table_mass_fractions = [0.5, 0.5]
 layer_thickness = "30 um"
 )",
                         6, 19, "smallest particle (powder.table_diameters = 4e-05 m)");
-  // A normal powder's smallest particle is three standard deviations below its mean (the one
-  // definition the time step resolves too, config/smallest_particle.hpp).
-  expect_single_problem(
-      "[powder]\ndistribution = \"normal\"\ndiameter_sd = \"5 um\"\n[bed]\nlayer_thickness = "
-      "\"12 um\"\n",
-      5, 19, "(powder.diameter - 3 powder.diameter_sd = 1.5e-05 m)");
   // Legitimate: thinner than the largest particle only; no recoat; no lower truncation.
   EXPECT_NO_THROW(parse(R"([powder]
 distribution = "table"
