@@ -5,7 +5,10 @@ add_library(dmls_engine STATIC
   contact/contact_coefficients.cpp
   contact_time_scales.cpp
   time_step_check.cpp
+  conduction_stability.cpp
   dem_system.cpp
+  energy_budget.cpp
+  spatial_order.cpp
   neighbor_list.cpp
   particles.cpp
   thread_governor.cpp

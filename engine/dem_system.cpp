@@ -7,8 +7,10 @@
 #include <numeric>
 #include <sstream>
 
-#include "engine/cell_grid.hpp"
+#include "engine/conduction_stability.hpp"
+#include "engine/energy_budget.hpp"
 #include "engine/parallel.hpp"
+#include "engine/spatial_order.hpp"
 
 namespace dmls::engine {
 
@@ -510,83 +512,21 @@ void DemSystem::check_conduction_inputs() const {
   }
 }
 
-namespace {
-
-/// Explicit conduction is stable while dt <= m c_min / sum(h) for every particle. Contacts change
-/// between list builds, so each listed pair and each candidate of a fixed-temperature wall counts
-/// with the conductance it would have at the deepest overlap it can reach before the next build:
-/// its overlap now plus the skin (each particle moves at most half of it), capped by the overlap
-/// guard (beyond which the run stops anyway).
-struct DeepestOverlap {
-  double skin;
-  double guard;  ///< fraction of the smaller radius
-  double operator()(double overlap, double smaller_radius) const {
-    return std::min(overlap + skin, guard * smaller_radius);
-  }
-};
-
-void add_pair_conductance_bounds(const Particles& p, const NeighborList& list,
-                                 const ContactTable& table, ConductanceModel model,
-                                 DeepestOverlap deepest, std::vector<double>& sum) {
-  list.for_each_candidate([&](std::uint32_t i, std::uint32_t j) {
-    const double reach = p.radius[i] + p.radius[j];
-    const double overlap =
-        deepest(reach - norm(p.position[i] - p.position[j]), std::min(p.radius[i], p.radius[j]));
-    const ContactCoefficients& c = table(p.material[i], p.material[j]);
-    const double h = c.conductivity * pair_contact_length(model, p.radius[i], p.radius[j],
-                                                          reach - overlap, c.overlap_scale);
-    sum[i] += h;
-    sum[j] += h;
-  });
-}
-
-void add_wall_conductance_bounds(const Particles& p, const Wall& wall, const Vec3& offset,
-                                 const std::vector<std::uint32_t>& candidates,
-                                 const ContactTable& table, ConductanceModel model,
-                                 DeepestOverlap deepest, std::vector<double>& sum) {
-  visit_geometry(wall, [&](const auto& geometry) {
-    for (const std::uint32_t i : candidates) {
-      const double r = p.radius[i];
-      WallTouches touches;
-      geometry.touch(p.position[i] - offset, r + deepest.skin, touches);
-      const ContactCoefficients& c = table(p.material[i], wall.material);
-      for (int t = 0; t < touches.count; ++t) {
-        const double overlap = deepest(r - touches.items[t].distance, r);
-        sum[i] += c.conductivity * wall_contact_length(model, r, r - overlap, c.overlap_scale);
-      }
-    }
-  });
-}
-
-}  // namespace
-
 void DemSystem::check_thermal_step() const {
-  const Particles& p = particles_;
-  const ConductanceModel model = settings_.conductance.model;
-  const DeepestOverlap deepest{neighbors_.skin(), settings_.max_overlap_fraction};
-  std::vector<double> sum(p.size(), 0.0);
-  add_pair_conductance_bounds(p, neighbors_, table_, model, deepest, sum);
+  std::vector<ConductingWall> conducting;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     if (!wall.temperature || !wall.active(time_)) continue;
-    add_wall_conductance_bounds(p, wall, wall.translation(time_), wall_candidates_[w], table_,
-                                model, deepest, sum);
+    conducting.push_back({&wall, wall.translation(time_), &wall_candidates_[w]});
   }
-  double limit = std::numeric_limits<double>::infinity();
-  std::size_t critical = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(sum[i] > 0.0)) continue;
-    const double stable = p.mass[i] * heat_->curve(p.material[i]).min_heat_capacity() / sum[i];
-    if (stable < limit) {
-      limit = stable;
-      critical = i;
-    }
-  }
-  if (settings_.time_step <= limit) return;
+  const ConductionLimit limit =
+      conduction_limit(particles_, neighbors_, table_, settings_.conductance.model,
+                       settings_.max_overlap_fraction, conducting, *heat_);
+  if (settings_.time_step <= limit.time_step) return;
   std::ostringstream message;
   message << "heat conduction: the time step " << settings_.time_step
-          << " s exceeds the explicit stability limit m c / sum(h) = " << limit << " s of particle "
-          << p.id[critical] << " (at step " << steps_
+          << " s exceeds the explicit stability limit m c / sum(h) = " << limit.time_step
+          << " s of particle " << particles_.id[limit.critical] << " (at step " << steps_
           << ", counting each neighbour at the deepest overlap it can reach before the next "
              "list rebuild); use a smaller time step or skin, or the area correction";
   throw SimulationError(message.str());
@@ -630,38 +570,11 @@ std::vector<std::int64_t> DemSystem::remove_where(Leaving leaving) {
   return slots;
 }
 
-namespace {
-
-/// Interleaves the bits of three 21-bit cell coordinates: cells close in space get close keys
-/// in every direction (a Z-order curve), unlike a row-major cell index.
-std::uint64_t morton_key(const std::array<int, 3>& cell) {
-  const auto spread = [](std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  return spread(static_cast<std::uint64_t>(cell[0])) |
-         spread(static_cast<std::uint64_t>(cell[1])) << 1 |
-         spread(static_cast<std::uint64_t>(cell[2])) << 2;
-}
-
-}  // namespace
-
 std::vector<std::int64_t> DemSystem::sort_spatially() {
   double max_radius = 0.0;
   for (const double r : particles_.radius) max_radius = std::max(max_radius, r);
-  const CellGrid grid(particles_.position, std::max(2.0 * max_radius + neighbors_.skin(), 1e-300));
-  std::vector<std::uint64_t> keys(particles_.size());
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    keys[i] = morton_key(grid.cell_of(particles_.position[i]));
-  std::vector<std::size_t> order(particles_.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  const std::vector<std::size_t> order =
+      z_order(particles_.position, std::max(2.0 * max_radius + neighbors_.skin(), 1e-300));
   particles_.permute(order);
   return {order.begin(), order.end()};
 }
@@ -678,38 +591,15 @@ std::size_t DemSystem::contacts() const {
 }
 
 EnergyBudget DemSystem::energy() const {
-  const Particles& p = particles_;
-  EnergyBudget e;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    e.translational += 0.5 * p.mass[i] * norm2(p.velocity[i]);
-    e.rotational += 0.5 * p.inertia[i] * norm2(p.angular_velocity[i]);
-    e.gravitational -= p.mass[i] * dot(settings_.gravity, p.position[i]);
-  }
-  std::visit(
-      [&](const auto& model) {
-        using Model = std::decay_t<decltype(model)>;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-          for (std::uint32_t pair = neighbors_.first[i]; pair < neighbors_.first[i + 1]; ++pair) {
-            const std::uint32_t j = neighbors_.partner[pair];
-            const double overlap = p.radius[i] + p.radius[j] - norm(p.position[i] - p.position[j]);
-            if (overlap <= 0.0) continue;
-            e.elastic += Model::elastic_energy(
-                table_(p.material[i], p.material[j]), overlap,
-                p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]),
-                p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]), neighbors_.shear[pair]);
-          }
-        }
-        for_each_wall_touch([&](std::size_t w, std::size_t candidate, std::uint32_t i,
-                                const WallTouch& touch) {
-          const double overlap = p.radius[i] - touch.distance;
-          if (overlap <= 0.0) return;
-          e.elastic +=
-              Model::elastic_energy(table_(p.material[i], walls_[w].material), overlap, p.radius[i],
-                                    p.mass[i], wall_history_[w].previous(candidate, touch.feature));
-        });
-      },
-      model_);
-  return e;
+  std::vector<WallSpring> springs;
+  for_each_wall_touch(
+      [&](std::size_t w, std::size_t candidate, std::uint32_t i, const WallTouch& touch) {
+        const double overlap = particles_.radius[i] - touch.distance;
+        if (overlap <= 0.0) return;
+        springs.push_back(
+            {i, walls_[w].material, overlap, wall_history_[w].previous(candidate, touch.feature)});
+      });
+  return energy_budget(particles_, settings_.gravity, neighbors_, table_, model_, springs);
 }
 
 }  // namespace dmls::engine

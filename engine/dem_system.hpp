@@ -27,6 +27,7 @@
 
 #include "engine/contact/contact_coefficients.hpp"
 #include "engine/contact/granular_model.hpp"
+#include "engine/energy_budget.hpp"
 #include "engine/material.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/pair_kernel.hpp"
@@ -90,15 +91,6 @@ struct Departure {
   double time = 0.0;
   std::int64_t id = 0;
   double mass = 0.0;
-};
-
-/// Mechanical energy, for conservation checks.
-struct EnergyBudget {
-  double translational = 0.0;
-  double rotational = 0.0;
-  double gravitational = 0.0;  ///< -m g.x relative to the origin
-  double elastic = 0.0;        ///< stored in normal (Hertz) and tangential springs
-  double total() const { return translational + rotational + gravitational + elastic; }
 };
 
 class DemSystem {
