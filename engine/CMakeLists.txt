@@ -12,6 +12,7 @@ add_library(dmls_engine STATIC
   neighbor_list.cpp
   particles.cpp
   thread_governor.cpp
+  wall_candidates.cpp
   wall_contacts.cpp
 )
 dmls_public_headers(dmls_engine ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "engine/energy_budget.hpp"
 #include "engine/parallel.hpp"
 #include "engine/spatial_order.hpp"
+#include "engine/wall_candidates.hpp"
 
 namespace dmls::engine {
 
@@ -121,7 +122,15 @@ DemSystem::ListState DemSystem::finish_step(ListState lists, bool and_next) {
     rebuild();
   } else {
     // A moving wall (a recoater blade) needs new candidates; the particles' lists do not.
-    if (walls_moved_half_skin()) refresh_wall_candidates();
+    if (wall_candidates_.moved_half_skin(walls_, time_, neighbors_.skin())) {
+      // A particle stays within half the skin of where it was at the build, so from now on it
+      // may move half the skin plus the largest move so far, and the wall half the skin: with
+      // the reach grown by that largest move, a particle outside it cannot reach the wall before
+      // the candidates or the lists are renewed.
+      wall_candidates_.find(walls_, particles_, time_,
+                            neighbors_.skin() + largest_move_since_build(), {});
+      if (settings_.conduction) check_thermal_step();
+    }
     if (lists == ListState::near_stale) {
       neighbors_.select_near(particles_);
       reset_pair_forces();
@@ -253,8 +262,8 @@ DemSystem::IntegrationCheck DemSystem::run_kernels() {
   std::size_t wall_work = 0;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     if (!walls_[w].active(time_)) continue;
-    wall_work += wall_candidates_[w].size();
-    if (conduct && walls_[w].temperature) wall_flows_[w].resize(wall_candidates_[w].size());
+    wall_work += wall_candidates_.of(w).size();
+    if (conduct && walls_[w].temperature) wall_flows_[w].resize(wall_candidates_.of(w).size());
   }
   double worst = 0.0;
   bool exhausted = false;
@@ -305,7 +314,7 @@ DemSystem::IntegrationCheck DemSystem::run_kernels() {
     if (conduct && walls_[w].active(time_) && walls_[w].temperature)
       wall_heat_flow_ += deterministic_sum(wall_flows_[w]);
   }
-  for (WallContacts& history : wall_history_) history.finish_step();
+  wall_candidates_.finish_step();
   return {lists, first_not_finite, first_too_fast};
 }
 
@@ -315,7 +324,7 @@ WallKernelResult DemSystem::add_wall_forces(std::size_t begin, std::size_t end) 
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     if (!wall.active(time_)) continue;
-    const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+    const std::vector<std::uint32_t>& candidates = wall_candidates_.of(w);
     const WallKernelResult result = visit_geometry(wall, [&](const auto& geometry) {
       using Geometry = std::decay_t<decltype(geometry)>;
       const WallView<Geometry> view{geometry, wall.translation(time_), wall.velocity,
@@ -325,56 +334,18 @@ WallKernelResult DemSystem::add_wall_forces(std::size_t begin, std::size_t end) 
           const WallConduction heat{*wall.temperature, settings_.conductance.model,
                                     &wall_flows_[w]};
           return engine::add_wall_forces<Model, true>(particles_, table_, settings_.time_step, view,
-                                                      candidates, wall_history_[w], heat, begin,
-                                                      end);
+                                                      candidates, wall_candidates_.history(w), heat,
+                                                      begin, end);
         }
       }
       return engine::add_wall_forces<Model, false>(particles_, table_, settings_.time_step, view,
-                                                   candidates, wall_history_[w], {}, begin, end);
+                                                   candidates, wall_candidates_.history(w), {},
+                                                   begin, end);
     });
     total.slots_exhausted = total.slots_exhausted || result.slots_exhausted;
     total.worst_overlap = std::max(total.worst_overlap, result.worst_overlap);
   }
   return total;
-}
-
-bool DemSystem::walls_moved_half_skin() const {
-  const double limit = 0.25 * neighbors_.skin() * neighbors_.skin();
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    if (norm2(walls_[w].translation(time_) - wall_offsets_at_build_[w]) > limit) return true;
-  }
-  return false;
-}
-
-void DemSystem::find_wall_candidates(double extra_reach) {
-  const double skin = neighbors_.skin() + extra_reach;
-  wall_candidates_.assign(walls_.size(), {});
-  wall_offsets_at_build_.assign(walls_.size(), Vec3{});
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const Wall& wall = walls_[w];
-    const Vec3 offset = wall.translation(time_);
-    wall_offsets_at_build_[w] = offset;
-    std::vector<std::uint8_t> near(particles_.size(), 0);
-    visit_geometry(wall, [&](const auto& geometry) {
-      const auto count = static_cast<std::int64_t>(particles_.size());
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
-      for (std::int64_t i = 0; i < count; ++i) {
-        WallTouches touches;
-        geometry.touch(particles_.position[i] - offset, particles_.radius[i] + skin, touches);
-        near[i] = touches.count > 0 ? 1 : 0;
-      }
-    });
-    for (std::size_t i = 0; i < near.size(); ++i) {
-      if (near[i]) wall_candidates_[w].push_back(static_cast<std::uint32_t>(i));
-    }
-  }
-}
-
-void DemSystem::refresh_wall_candidates() {
-  std::vector<std::vector<std::uint32_t>> old_candidates = std::move(wall_candidates_);
-  find_wall_candidates(largest_move_since_build());
-  carry_wall_history(old_candidates, {});
-  if (settings_.conduction) check_thermal_step();
 }
 
 double DemSystem::largest_move_since_build() const {
@@ -384,28 +355,6 @@ double DemSystem::largest_move_since_build() const {
     largest = std::max(largest, norm2(particles_.position[i] - built[i]));
   }
   return std::sqrt(largest);
-}
-
-void DemSystem::carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,
-                                   const std::vector<std::int64_t>& slots) {
-  std::vector<std::int64_t> new_of_old(slots.empty() ? particles_.size() : 0);
-  std::iota(new_of_old.begin(), new_of_old.end(), std::int64_t{0});
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (slots[i] < 0) continue;
-    const auto old = static_cast<std::size_t>(slots[i]);
-    if (old >= new_of_old.size()) new_of_old.resize(old + 1, -1);
-    new_of_old[old] = static_cast<std::int64_t>(i);
-  }
-  wall_history_.resize(walls_.size());
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const int touches = visit_geometry(walls_[w], [](const auto& geometry) {
-      return std::decay_t<decltype(geometry)>::kMaxTouches;
-    });
-    const std::vector<std::uint32_t> none;
-    wall_history_[w] =
-        wall_history_[w].carried(w < old_candidates.size() ? old_candidates[w] : none,
-                                 wall_candidates_[w], new_of_old, touches);
-  }
 }
 
 std::string DemSystem::failure_prefix() const {
@@ -485,9 +434,7 @@ void DemSystem::rebuild() {
 void DemSystem::build_lists(const std::vector<std::int64_t>& slots) {
   neighbors_.build(particles_, slots);
   reset_pair_forces();
-  std::vector<std::vector<std::uint32_t>> old_candidates = std::move(wall_candidates_);
-  find_wall_candidates();
-  carry_wall_history(old_candidates, slots);
+  wall_candidates_.find(walls_, particles_, time_, neighbors_.skin(), slots);
   if (settings_.conduction) check_thermal_step();
 }
 
@@ -517,7 +464,7 @@ void DemSystem::check_thermal_step() const {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     if (!wall.temperature || !wall.active(time_)) continue;
-    conducting.push_back({&wall, wall.translation(time_), &wall_candidates_[w]});
+    conducting.push_back({&wall, wall.translation(time_), &wall_candidates_.of(w)});
   }
   const ConductionLimit limit =
       conduction_limit(particles_, neighbors_, table_, settings_.conductance.model,
@@ -580,9 +527,7 @@ std::vector<std::int64_t> DemSystem::sort_spatially() {
 }
 
 std::size_t DemSystem::wall_contacts() const {
-  std::size_t count = 0;
-  for (const WallContacts& history : wall_history_) count += history.active();
-  return count;
+  return wall_candidates_.active_contacts();
 }
 
 std::size_t DemSystem::contacts() const {
@@ -596,8 +541,8 @@ EnergyBudget DemSystem::energy() const {
       [&](std::size_t w, std::size_t candidate, std::uint32_t i, const WallTouch& touch) {
         const double overlap = particles_.radius[i] - touch.distance;
         if (overlap <= 0.0) return;
-        springs.push_back(
-            {i, walls_[w].material, overlap, wall_history_[w].previous(candidate, touch.feature)});
+        springs.push_back({i, walls_[w].material, overlap,
+                           wall_candidates_.history(w).previous(candidate, touch.feature)});
       });
   return energy_budget(particles_, settings_.gravity, neighbors_, table_, model_, springs);
 }

@@ -36,6 +36,7 @@
 #include "engine/thermal/heat_ledger.hpp"
 #include "engine/thermal/particle_heat.hpp"
 #include "engine/thread_governor.hpp"
+#include "engine/wall_candidates.hpp"
 #include "engine/wall_contacts.hpp"
 #include "engine/wall_kernel.hpp"
 #include "engine/walls/wall.hpp"
@@ -183,7 +184,7 @@ class DemSystem {
       if (!wall.active(time_)) continue;
       visit_geometry(wall, [&](const auto& geometry) {
         WallTouches touches;
-        const std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+        const std::vector<std::uint32_t>& candidates = wall_candidates_.of(w);
         for (std::size_t c = 0; c < candidates.size(); ++c) {
           const std::uint32_t i = candidates[c];
           geometry.touch(particles_.position[i] - wall.translation(time_), particles_.radius[i],
@@ -203,23 +204,11 @@ class DemSystem {
   /// Fresh pair slots for the near list just built or selected.
   void reset_pair_forces();
   void require_material(std::int32_t material, const char* owner) const;
-  /// The particles within reach (radius + skin + extra_reach) of each wall.
-  void find_wall_candidates(double extra_reach = 0.0);
-  /// New wall candidates for walls that moved, between neighbour-list builds. A particle stays
-  /// within half the skin of where it was at the build, so from now on it may move half the skin
-  /// plus the largest move so far, and the wall half the skin: with the reach grown by that
-  /// largest move, a particle outside it cannot reach the wall before the candidates or the
-  /// lists are renewed.
-  void refresh_wall_candidates();
+  /// How far the farthest particle has moved since the neighbour lists were built.
   double largest_move_since_build() const;
-  /// Carries each wall's contact history from its candidates before find_wall_candidates to the
-  /// new ones; `slots` maps new to old particle indices (-1: new; empty: unchanged).
-  void carry_wall_history(const std::vector<std::vector<std::uint32_t>>& old_candidates,
-                          const std::vector<std::int64_t>& slots);
   /// The wall kernels for the particles [begin, end), called by the thread that gathered them.
   template <class Model, bool conduct>
   WallKernelResult add_wall_forces(std::size_t begin, std::size_t end);
-  bool walls_moved_half_skin() const;
   /// Removes the particles for which leaving(i) holds (see remove_particles); returns the new
   /// index's old index, empty when none left.
   template <class Leaving>
@@ -244,9 +233,7 @@ class DemSystem {
   static constexpr std::size_t kGatherBlock = 512;
   BlockQueue gather_blocks_;  ///< the gather, the walls and the integration of the other steps
   std::vector<Wall> walls_;
-  std::vector<std::vector<std::uint32_t>> wall_candidates_;
-  std::vector<Vec3> wall_offsets_at_build_;
-  std::vector<WallContacts> wall_history_;  ///< per wall, per candidate
+  WallCandidates wall_candidates_;
   std::vector<Departure> departures_;
   std::optional<ParticleHeat> heat_;  ///< with conduction only
   HeatLedger ledger_;
