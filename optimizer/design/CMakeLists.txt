@@ -3,6 +3,7 @@
 # the optimizer (Sobol' starts and sample points) and by campaigns (design points); depends on
 # nothing of ours. Its headers are named design/... (dmls_public_headers, the top CMakeLists.txt).
 add_library(dmls_design STATIC
+  design_method.cpp
   design_rng.cpp
   discrepancy.cpp
   distance_criteria.cpp

@@ -1,0 +1,85 @@
+#include "design/design_method.hpp"
+
+#include <algorithm>
+
+#include "design/full_factorial.hpp"
+#include "design/latin_hypercube.hpp"
+#include "design/sobol_design.hpp"
+
+namespace dmls::design {
+
+namespace {
+
+/// A maximin Latin hypercube, or a random one without space filling. It grows by a maximin
+/// hypercube of the missing count seeded after the stored points (a single point is a random
+/// one: the search needs two), so the union is no longer one Latin hypercube (docs/designs.md).
+class LatinHypercubeMethod final : public DesignMethod {
+ public:
+  std::string_view name() const override { return "lhs"; }
+  std::string_view size_option() const override { return "samples"; }
+  Design points(int n, int k, std::uint64_t seed, const DesignOptions& options) const override {
+    if (!options.maximin) return {random_latin_hypercube(n, k, seed), std::nullopt};
+    LatinHypercube lhs = maximin_latin_hypercube(n, k, seed);
+    return {std::move(lhs.points), lhs.report};
+  }
+  std::optional<Eigen::MatrixXd> extension(int stored, int total, int k, std::uint64_t seed,
+                                           const DesignOptions&) const override {
+    const int missing = total - stored;
+    const std::uint64_t after = seed + static_cast<std::uint64_t>(stored);
+    if (missing == 1) return random_latin_hypercube(1, k, after);
+    return maximin_latin_hypercube(missing, k, after).points;
+  }
+};
+
+/// The Sobol' sequence: no seed, and nested, so it grows by the next rows of the sequence.
+class SobolMethod final : public DesignMethod {
+ public:
+  std::string_view name() const override { return "sobol"; }
+  std::string_view size_option() const override { return "samples"; }
+  Design points(int n, int k, std::uint64_t, const DesignOptions&) const override {
+    return {sobol_design(n, k), std::nullopt};
+  }
+  std::optional<Eigen::MatrixXd> extension(int stored, int total, int k, std::uint64_t,
+                                           const DesignOptions&) const override {
+    return sobol_design(total, k).bottomRows(total - stored);
+  }
+};
+
+/// The full factorial grid of options.levels per factor: complete as it is, so it cannot grow.
+class FactorialMethod final : public DesignMethod {
+ public:
+  std::string_view name() const override { return "factorial"; }
+  std::string_view size_option() const override { return "levels"; }
+  Design points(int, int k, std::uint64_t, const DesignOptions& options) const override {
+    return {full_factorial(options.levels, k), std::nullopt};
+  }
+  std::optional<Eigen::MatrixXd> extension(int, int, int, std::uint64_t,
+                                           const DesignOptions&) const override {
+    return std::nullopt;
+  }
+};
+
+}  // namespace
+
+const std::vector<const DesignMethod*>& design_methods() {
+  static const LatinHypercubeMethod lhs;
+  static const SobolMethod sobol;
+  static const FactorialMethod factorial;
+  static const std::vector<const DesignMethod*> methods = {&lhs, &sobol, &factorial};
+  return methods;
+}
+
+const DesignMethod* find_design_method(std::string_view name) {
+  const auto& methods = design_methods();
+  const auto it = std::find_if(methods.begin(), methods.end(),
+                               [&](const DesignMethod* method) { return method->name() == name; });
+  return it == methods.end() ? nullptr : *it;
+}
+
+std::vector<std::string> design_method_names() {
+  std::vector<std::string> names;
+  for (const DesignMethod* method : design_methods()) names.emplace_back(method->name());
+  return names;
+}
+
+}  // namespace dmls::design
