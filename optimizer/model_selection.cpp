@@ -1,9 +1,17 @@
 #include "optimizer/model_selection.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace dmls::optimizer {
 namespace {
+
+/// The polynomial surfaces a campaign may name. A constant surface fits no factor effect, so it
+/// is no model to choose (PolynomialSurface still builds one, and surrogate.json still reads one).
+constexpr std::array kNamedDegrees = {PolynomialDegree::linear, PolynomialDegree::interactions,
+                                      PolynomialDegree::quadratic};
+constexpr const char* kAuto = "auto";
+constexpr const char* kKriging = "kriging";
 
 struct Fitter {
   const TrainingData& data;
@@ -42,14 +50,21 @@ std::vector<ModelSpec> candidates_with(const KrigingOptions& kriging) {
 
 }  // namespace
 
+std::vector<std::string> model_names() {
+  std::vector<std::string> names{kAuto};
+  for (const PolynomialDegree degree : kNamedDegrees) names.push_back(to_string(degree));
+  names.emplace_back(kKriging);
+  return names;
+}
+
 ModelSpec model_from_name(const std::string& name, const KrigingOptions& kriging) {
-  if (name == "kriging") return kriging;
-  for (const PolynomialDegree degree :
-       {PolynomialDegree::linear, PolynomialDegree::interactions, PolynomialDegree::quadratic}) {
+  if (name == kKriging) return kriging;
+  for (const PolynomialDegree degree : kNamedDegrees) {
     if (name == to_string(degree)) return degree;
   }
-  throw std::invalid_argument("unknown model '" + name +
-                              "'; use auto, kriging, linear, interactions or quadratic");
+  std::string known;
+  for (const std::string& model : model_names()) known += (known.empty() ? "" : ", ") + model;
+  throw std::invalid_argument("unknown model '" + name + "'; use one of " + known);
 }
 
 std::unique_ptr<Surrogate> fit_model(const TrainingData& data, const ModelSpec& spec) {
@@ -103,7 +118,7 @@ Selection select_by_loo(const TrainingData& data, const std::vector<ModelSpec>& 
 
 Selection fit_by_name(const TrainingData& data, const std::string& model,
                       const KrigingOptions& kriging) {
-  if (model == "auto") return select_by_loo(data, candidates_with(kriging));
+  if (model == kAuto) return select_by_loo(data, candidates_with(kriging));
   const ModelSpec spec = model_from_name(model, kriging);
   Selection selection{fit_model(data, spec), {}};
   selection.candidates.push_back({label(spec, data), selection.model->leave_one_out().rmse, ""});

@@ -15,10 +15,14 @@ namespace dmls::optimizer {
 /// A model to fit: a polynomial response surface of some degree, or kriging.
 using ModelSpec = std::variant<PolynomialDegree, KrigingOptions>;
 
-/// "linear", "interactions", "quadratic" or "kriging" (with these options): the campaign
-/// schema's surrogate.model choices other than "auto". A constant surface fits no factor effect,
-/// so it is no model to choose by name (PolynomialSurface still builds one, and surrogate.json
-/// still reads one). Throws std::invalid_argument listing the names.
+/// The names fit_by_name accepts: "auto", "linear", "interactions", "quadratic", "kriging". The
+/// input offers exactly these (surrogate.model, campaign::study_schema).
+std::vector<std::string> model_names();
+
+/// The model of one of model_names() other than "auto" (kriging with these options). A constant
+/// surface fits no factor effect, so it is no model to choose by name (PolynomialSurface still
+/// builds one, and surrogate.json still reads one). Throws std::invalid_argument listing the
+/// names.
 ModelSpec model_from_name(const std::string& name, const KrigingOptions& kriging = {});
 std::unique_ptr<Surrogate> fit_model(const TrainingData& data, const ModelSpec& spec);
 SurrogateFactory factory_for(ModelSpec spec);

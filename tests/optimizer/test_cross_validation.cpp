@@ -143,7 +143,8 @@ TEST(CrossValidation, NamedModelsAndUnknownNames) {
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("unknown model 'cubic'"), std::string::npos) << message;
-    EXPECT_NE(message.find("auto, kriging"), std::string::npos) << message;
+    EXPECT_NE(message.find("auto, linear, interactions, quadratic, kriging"), std::string::npos)
+        << message;
   }
   // Not a surrogate.model choice of the campaign schema: a constant fits no factor effect.
   EXPECT_THROW(fit_by_name(data, "constant"), std::invalid_argument);
