@@ -30,6 +30,7 @@ add_library(dmls_study STATIC
   campaign/sensitivity_tables.cpp
   campaign/slurm_script.cpp
   campaign/store_merge.cpp
+  campaign/study_schema.cpp
   campaign/threaded_executor.cpp
   campaign/surrogate_tables.cpp
   config/config.cpp
@@ -41,7 +42,6 @@ add_library(dmls_study STATIC
   config/loader.cpp
   config/material_presets.cpp
   config/name_list.cpp
-  config/response_catalogue.cpp
   config/assignments.cpp
   config/schema.cpp
   config/units.cpp

@@ -59,7 +59,7 @@ config::Config phase_config(const config::Config& config, const std::string& inp
   const std::string text =
       campaign_text(input_text, settings, plan, settings.name + "-" + name, points_file, fit);
   csv::write_text_atomically(scratch / (name + ".toml"), text);
-  return config::parse_input(text, config.source_file());
+  return config::parse_input(text, config.source_file(), config.schema());
 }
 
 Phase run_phase(const config::Config& campaign_config, const std::string& name,

@@ -9,8 +9,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "campaign/responses.hpp"
+#include "campaign/study_schema.hpp"
 #include "config/input_file.hpp"
-#include "config/response_catalogue.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"
 #include "csv/csv_reader.hpp"
@@ -31,7 +32,7 @@ void sort_by_key(ProcessSetting& s) {
 }
 
 ProcessSetting setting_of(const std::string& text) {
-  ProcessSetting s{config::parse_assignments(text, config::input_schema())};
+  ProcessSetting s{config::parse_assignments(text, campaign::study_schema())};
   sort_by_key(s);
   return s;
 }
@@ -56,7 +57,7 @@ Parameter parameter(const config::Config& c, std::size_t i) {
   const auto key = [&](const char* leaf) { return entry_key("calibration.parameter", i, leaf); };
   Parameter p;
   p.key = c.text(key("key"));
-  p.unit = config::input_schema().find_key(p.key)->unit;
+  p.unit = campaign::study_schema().find_key(p.key)->unit;
   p.prior.lower = c.real(key("min"));
   p.prior.upper = c.real(key("max"));
   const std::string& kind = c.text(key("prior"));
@@ -84,7 +85,7 @@ Observation observation(const config::Config& c, std::size_t i) {
     o.value = c.real(key("ratio"));
     o.uncertainty = c.real(key("ratio_uncertainty"));
   } else {
-    o.unit = config::find_response(o.response)->unit;
+    o.unit = campaign::find_response(o.response)->unit;
     o.value = c.real(key("value"));
     o.uncertainty = c.real(key("uncertainty"));
   }
@@ -102,7 +103,7 @@ Observation file_row(const csv::CsvFile& table, std::size_t r,
   };
   Observation o;
   o.response = cell("response");
-  const config::ResponseSpec* response = config::find_response(o.response);
+  const campaign::Response* response = campaign::find_response(o.response);
   if (response == nullptr) {
     throw std::invalid_argument(fmt::format("'{}' is not a response", o.response));
   }

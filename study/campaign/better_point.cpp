@@ -6,16 +6,11 @@
 #include <cmath>
 
 #include "campaign/point_means.hpp"
-#include "config/response_catalogue.hpp"
+#include "campaign/responses.hpp"
 
 namespace dmls::campaign {
 
 namespace {
-
-std::size_t index_of(const std::string& response) {
-  return static_cast<std::size_t>(config::find_response(response) -
-                                  config::response_specs().data());
-}
 
 ReplicateSpread spread_at(const std::map<int, std::vector<double>>& values, int id) {
   const auto found = values.find(id);
@@ -29,7 +24,7 @@ using ConstraintValues = std::vector<std::map<int, std::vector<double>>>;
 ConstraintValues constraint_values(const AnalysisSettings& settings, const Records& records) {
   ConstraintValues values;
   for (const ResponseConstraint& c : settings.constraints) {
-    values.push_back(values_by_point(records, index_of(c.response)));
+    values.push_back(values_by_point(records, response_index(c.response)));
   }
   return values;
 }
@@ -75,7 +70,7 @@ std::optional<nlohmann::json> better_point_run(const config::Config& config,
                                                const ResponseFits& fits, int verification,
                                                const Records& records) {
   const std::map<int, std::vector<double>> values =
-      values_by_point(records, index_of(*settings.objective));
+      values_by_point(records, response_index(*settings.objective));
   const ReplicateSpread reference = spread_at(values, verification);
   if (reference.n == 0) return std::nullopt;
   const double sign = settings.sense == optimizer::Sense::minimise ? 1.0 : -1.0;

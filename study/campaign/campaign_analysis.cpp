@@ -10,9 +10,9 @@
 #include "campaign/campaign_front.hpp"
 #include "campaign/campaign_optimum.hpp"
 #include "campaign/refinement.hpp"
+#include "campaign/responses.hpp"
 #include "campaign/sensitivity_tables.hpp"
 #include "campaign/surrogate_tables.hpp"
-#include "config/response_catalogue.hpp"
 #include "optimizer/optimum_interval.hpp"
 #include "reports/analysis_files.hpp"
 #include "reports/answer.hpp"
@@ -36,18 +36,13 @@ std::optional<int> stored_verification(const Plan& plan, const Eigen::VectorXd& 
   return std::nullopt;
 }
 
-std::size_t objective_index(const AnalysisSettings& settings) {
-  return static_cast<std::size_t>(config::find_response(*settings.objective) -
-                                  config::response_specs().data());
-}
-
 void refine(const config::Config& config, const AnalysisSettings& settings, Plan& plan,
             const Records& records, const RunAddedPoints& run_added) {
   for (int round = 1; round <= settings.rounds; ++round) {
     if (has_round(plan, round)) continue;
     const ResponseFits fits = fit_responses(config, settings, plan, records);
     const CampaignProblem problem = make_problem(config, settings, plan, fits);
-    const std::size_t objective = objective_index(settings);
+    const std::size_t objective = response_index(*settings.objective);
     const auto batch =
         propose_refinement(settings, problem, response_data(plan, records, objective),
                            failed_points(plan, records, objective));

@@ -1,6 +1,6 @@
 #include "campaign/campaign_front.hpp"
 
-#include "config/response_catalogue.hpp"
+#include "campaign/responses.hpp"
 #include "optimizer/pareto_front.hpp"
 
 namespace dmls::campaign {
@@ -69,7 +69,7 @@ std::optional<CampaignFront> campaign_front(const AnalysisSettings& settings, co
     pairs.push_back({{"objective", mean}, {"trade_off", trade_mean}, {"point", point}});
   }
   out.record = {{"response", trade.response},
-                {"unit", config::find_response(trade.response)->unit},
+                {"unit", find_response(trade.response)->unit},
                 {"sense", trade.sense == optimizer::Sense::maximise ? "maximize" : "minimize"},
                 {"at_optimum", problem.trade_off(optimum.point)},
                 {"levels", trade.levels},

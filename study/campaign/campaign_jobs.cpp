@@ -43,7 +43,7 @@ PointRecord failed_record(const Job& job, const std::string& error) {
   r.replicate = job.replicate;
   r.bed = job.bed;
   r.error = error;
-  r.responses.assign(config::response_specs().size(), NAN);
+  r.responses.assign(responses().size(), NAN);
   return r;
 }
 
@@ -63,7 +63,7 @@ PointRecord run_job_point(const config::Config& point, const Job& job, const fs:
     r.ok = true;
   } catch (const std::exception& e) {
     r.error = describe_error(e);
-    r.responses.assign(config::response_specs().size(), NAN);
+    r.responses.assign(responses().size(), NAN);
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

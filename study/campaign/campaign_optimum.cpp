@@ -8,7 +8,7 @@
 #include "campaign/better_point.hpp"
 #include "campaign/point_means.hpp"
 #include "campaign/replicates.hpp"
-#include "config/response_catalogue.hpp"
+#include "campaign/responses.hpp"
 
 namespace dmls::campaign {
 
@@ -69,7 +69,7 @@ void name_constrained_responses(const AnalysisSettings& settings, nlohmann::json
         continue;
       }
       c["response"] = limit.response;
-      c["unit"] = config::find_response(limit.response)->unit;
+      c["unit"] = find_response(limit.response)->unit;
     }
   }
 }
@@ -124,8 +124,8 @@ nlohmann::json verification_json(const AnalysisSettings& settings, const Respons
     return spread_of(values);
   };
   nlohmann::json comparison = nlohmann::json::object();
-  for (std::size_t k = 0; k < config::response_specs().size(); ++k) {
-    const std::string& name = config::response_specs()[k].name;
+  for (std::size_t k = 0; k < responses().size(); ++k) {
+    const std::string& name = responses()[k].name;
     const ResponseModel* model = fits.find(name);
     if (model == nullptr) continue;
     const optimizer::Prediction p = model->model->predict(point.transpose());
@@ -143,8 +143,7 @@ nlohmann::json verification_json(const AnalysisSettings& settings, const Respons
   record["comparison"] = comparison;
   nlohmann::json constraints = nlohmann::json::array();
   for (const ResponseConstraint& c : settings.constraints) {
-    const std::size_t k = static_cast<std::size_t>(config::find_response(c.response) -
-                                                   config::response_specs().data());
+    const std::size_t k = response_index(c.response);
     const double value = spread(k).mean;
     const bool satisfied = (!c.min || value >= *c.min) && (!c.max || value <= *c.max);
     constraints.push_back({{"response", c.response},
@@ -242,7 +241,7 @@ nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings
   record["objective_response"] = {
       {"name", *settings.objective},
       {"sense", settings.sense == optimizer::Sense::minimise ? "minimize" : "maximize"},
-      {"unit", config::find_response(*settings.objective)->unit}};
+      {"unit", find_response(*settings.objective)->unit}};
   for (const Factor& f : plan.factors) record["units"][f.key] = f.unit;
   nlohmann::json on_bound = nlohmann::json::array();
   for (const optimizer::VariableResult& v : optimum.variables) {

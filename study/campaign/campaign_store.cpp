@@ -13,7 +13,7 @@
 #include "campaign/point_means.hpp"
 #include "campaign/replicates.hpp"
 #include "campaign/response_selection.hpp"
-#include "config/response_catalogue.hpp"
+#include "campaign/responses.hpp"
 #include "csv/csv_table.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "reports/analysis_files.hpp"
@@ -345,7 +345,7 @@ csv::CsvTable results_table(const Plan& plan, const config::Config& config,
   std::vector<std::string> header = point_header(plan);
   if (replicates > 1) header.insert(header.begin() + 1, "replicate");
   header.push_back("status");
-  for (const std::size_t k : selection.kept()) header.push_back(config::response_specs()[k].name);
+  for (const std::size_t k : selection.kept()) header.push_back(responses()[k].name);
   if (selection.has_thresholds()) header.push_back("thresholds");
   header.push_back("error");
   csv::CsvTable table(header);
@@ -376,7 +376,7 @@ csv::CsvTable point_means_table(const Plan& plan, const config::Config& config,
   header.push_back("n");
   for (const std::size_t k : selection.kept()) {
     for (const char* statistic : {"mean", "sd", "se"}) {
-      header.push_back(config::response_specs()[k].name + "_" + statistic);
+      header.push_back(responses()[k].name + "_" + statistic);
     }
   }
   csv::CsvTable table(header);
@@ -414,8 +414,8 @@ void write_point_hdf5(store::Hdf5Writer& h5, const fs::path& point_dir, const st
   h5.group(group + "/responses");
   for (const std::size_t k : selection.kept()) {
     if (k >= r.responses.size()) continue;
-    h5.write(group + "/responses/" + config::response_specs()[k].name,
-             std::vector<double>{r.responses[k]}, config::response_specs()[k].unit);
+    h5.write(group + "/responses/" + responses()[k].name, std::vector<double>{r.responses[k]},
+             responses()[k].unit);
   }
   const fs::path series = point_dir / "timeseries.csv";
   if (!r.ok || !fs::exists(series)) return;

@@ -51,7 +51,7 @@ struct PointRecord {
   int id = 0;         ///< 1-based row of the design
   int replicate = 1;  ///< 1-based replicate bed
   bool ok = false;
-  std::vector<double> responses;  ///< in config::response_specs() order (NaN when failed)
+  std::vector<double> responses;  ///< in responses() order (NaN when failed)
   std::string error;
   std::string bed;  ///< bed fingerprint
   double wall_seconds = 0.0;

@@ -20,7 +20,7 @@
 namespace dmls::campaign {
 
 /// The finished points (rows, every factor, factor units) that gave no value of the response
-/// `response` (an index into config::response_specs()): their simulation failed, or it finished
+/// `response` (an index into responses()): their simulation failed, or it finished
 /// without a finite value of that response. Verification points count too: a simulation that failed
 /// there would fail as a refinement point.
 Eigen::MatrixXd failed_points(const Plan& plan, const Records& records, std::size_t response);

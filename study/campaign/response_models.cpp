@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "campaign/point_means.hpp"
-#include "config/response_catalogue.hpp"
+#include "campaign/responses.hpp"
 #include "optimizer/polynomial_basis.hpp"
 
 namespace dmls::campaign {
@@ -29,19 +29,11 @@ std::optional<std::string> constant_response(const std::vector<PointSpread>& poi
   }
   constexpr double kConstant = 1e-9;
   if (high - low > kConstant * std::max(std::abs(low), std::abs(high))) return std::nullopt;
-  const config::ResponseSpec& spec = config::response_specs()[index];
+  const Response& spec = responses()[index];
   return fmt::format(
       "constant: every point gives {:.6g}{} (within a part in 1e9), so there is "
       "no surface to fit",
       low, spec.unit == "1" ? "" : " " + spec.unit);
-}
-
-std::size_t response_index(const std::string& name) {
-  const auto& specs = config::response_specs();
-  const auto it = std::find_if(specs.begin(), specs.end(),
-                               [&](const config::ResponseSpec& spec) { return spec.name == name; });
-  if (it == specs.end()) throw std::logic_error("no response " + name);
-  return static_cast<std::size_t>(it - specs.begin());
 }
 
 std::vector<std::string> derived_names(const config::Config& config, const Plan& plan) {
@@ -217,7 +209,7 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
   const std::vector<std::string> derived = derived_names(config, plan);
   std::vector<std::string> names = required;
   if (settings.responses.empty()) {
-    for (const config::ResponseSpec& spec : config::response_specs()) {
+    for (const Response& spec : responses()) {
       if (spec.name != "wall_time" && !contains(derived, spec.name)) {
         if (!contains(names, spec.name)) names.push_back(spec.name);
       }
@@ -235,7 +227,7 @@ ResponseFits fit_responses(const config::Config& config, const AnalysisSettings&
       const optimizer::TrainingData data = training_data(plan, points);
       optimizer::Selection selection =
           optimizer::fit_by_name(data, settings.model, settings.kriging);
-      const std::string& unit = config::response_specs()[index].unit;
+      const std::string& unit = responses()[index].unit;
       const NoiseVerdict verdict = noise_verdict(*selection.model, points);
       fits.models.push_back(
           {name, unit, std::move(selection.model), std::move(selection.candidates), verdict});
@@ -270,7 +262,7 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
                        {"max", f.max},
                        {"log_scale", f.log_scale}});
   }
-  nlohmann::json responses = nlohmann::json::array();
+  nlohmann::json fitted = nlohmann::json::array();
   for (const ResponseModel& m : fits.models) {
     nlohmann::json candidates = nlohmann::json::array();
     for (const optimizer::CandidateFit& c : m.candidates) {
@@ -292,13 +284,13 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
                         {"within_dof", m.noise.anova->within_dof},
                         {"p_value", m.noise.anova->p_value}};
     }
-    const config::ResponseSpec& spec = config::response_specs()[response_index(m.response)];
-    responses.push_back({{"name", m.response},
-                         {"unit", m.unit},
-                         {"range", {spec.minimum, finite(spec.maximum)}},
-                         {"selection", candidates},
-                         {"noise", noise},
-                         {"surrogate", m.model->to_json()}});
+    const Response& spec = responses()[response_index(m.response)];
+    fitted.push_back({{"name", m.response},
+                      {"unit", m.unit},
+                      {"range", {spec.minimum, finite(spec.maximum)}},
+                      {"selection", candidates},
+                      {"noise", noise},
+                      {"surrogate", m.model->to_json()}});
   }
   nlohmann::json skipped = nlohmann::json::array();
   for (const auto& [name, reason] : fits.skipped)
@@ -308,7 +300,7 @@ nlohmann::json surrogates_json(const Plan& plan, const ResponseFits& fits) {
           {"campaign", plan.name},
           {"factors", factors},
           {"points", {{"used", fits.used}, {"failed", fits.failed}}},
-          {"responses", responses},
+          {"responses", fitted},
           {"skipped", skipped}};
 }
 

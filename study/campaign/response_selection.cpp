@@ -5,19 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "campaign/responses.hpp"
 #include "config/name_list.hpp"
-#include "config/response_catalogue.hpp"
 
 namespace dmls::campaign {
 
 namespace {
 
-std::size_t response_index(const std::string& name) {
-  return static_cast<std::size_t>(config::find_response(name) - config::response_specs().data());
-}
-
 std::string miss(const ResponseThreshold& t, double value) {
-  const std::string& name = config::response_specs()[t.response].name;
+  const std::string& name = responses()[t.response].name;
   if (std::isnan(value)) return fmt::format("{} is not available", name);
   if (t.min && value < *t.min) return fmt::format("{} {:.6g} < {:.6g}", name, value, *t.min);
   if (t.max && value > *t.max) return fmt::format("{} {:.6g} > {:.6g}", name, value, *t.max);
@@ -36,7 +32,7 @@ ResponseSelection ResponseSelection::from_config(const config::Config& config) {
     selection.kept_.erase(std::unique(selection.kept_.begin(), selection.kept_.end()),
                           selection.kept_.end());
   } else {
-    for (std::size_t k = 0; k < config::response_specs().size(); ++k) selection.kept_.push_back(k);
+    for (std::size_t k = 0; k < responses().size(); ++k) selection.kept_.push_back(k);
   }
   for (std::size_t i = 1; i <= config.entries("campaign.threshold"); ++i) {
     const auto key = [&](const char* leaf) {

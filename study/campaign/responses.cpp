@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <functional>
+#include <stdexcept>
 
 namespace dmls::campaign {
 
@@ -51,7 +52,90 @@ RegionHistory region_history(const simulation::SimulationResult& r,
       on_surface == 0 ? kNaN : static_cast<double>(in_window) / static_cast<double>(on_surface)};
 }
 
+/// The largest of `values` (NaN for none).
+template <class Values, class Value>
+double peak_of(const Values& values, Value&& value) {
+  double peak = kNaN;
+  for (const auto& v : values) peak = std::isnan(peak) ? value(v) : std::max(peak, value(v));
+  return peak;
+}
+
 }  // namespace
+
+struct ResponseSource {
+  const simulation::SimulationResult& result;
+  const engine::LaserSpec* laser;  ///< the first laser stage, or nullptr
+  /// The surface statistics at the end of the laser stage, or nullptr without a laser stage.
+  const simulation::LaserEnd* after_laser;
+  RegionHistory region;  ///< of the scanned region (NaN without a laser stage)
+};
+
+const std::vector<Response>& responses() {
+  using S = const ResponseSource&;
+  static const std::vector<Response> table = {
+      {"peak_mean_temperature", "K", "highest mean temperature of the whole bed over the run",
+       [](S s) {
+         return peak_of(s.result.rows,
+                        [](const simulation::TimeSeriesRow& row) { return row.bed.mean; });
+       }},
+      {"final_mean_temperature", "K", "mean temperature of the whole bed at the end",
+       [](S s) { return s.result.rows.empty() ? kNaN : s.result.rows.back().bed.mean; }},
+      {"peak_particle_temperature", "K", "highest temperature any particle reached",
+       [](S s) { return peak_of(s.result.particles.peak_temperature, std::identity{}); }},
+      {"temperature_std", "K",
+       "standard deviation of the scanned surface's temperature at the end of the laser stage",
+       [](S s) { return s.after_laser ? s.after_laser->surface.standard_deviation : kNaN; }},
+      {"temperature_cv", "1", "temperature_std over the scanned surface's mean temperature",
+       [](S s) {
+         return s.after_laser
+                    ? s.after_laser->surface.standard_deviation / s.after_laser->surface.mean
+                    : kNaN;
+       }},
+      {"hatch_nonuniformity", "K",
+       "half the range of the scanned surface's temperature binned by phase across the hatch",
+       [](S s) { return s.after_laser ? s.after_laser->hatch_modulation : kNaN; }},
+      {"sintered_fraction", "1",
+       "fraction of the scanned region's particles that reached the sintering temperature",
+       [](S s) { return s.region.sintered; }, 0.0, 1.0},
+      {"molten_fraction", "1",
+       "fraction of the scanned region's particles that reached the liquidus",
+       [](S s) { return s.region.molten; }, 0.0, 1.0},
+      {"time_above_sintering", "s",
+       "mean time the scanned region's particles spent at or above the sintering temperature",
+       [](S s) { return s.region.time_above; }},
+      {"absorbed_energy", "J", "energy put into the bed by the laser (absorbed or imposed)",
+       [](S s) { return s.result.ledger.absorbed + s.result.ledger.imposed; }},
+      {"energy_density", "J/m^3", "volumetric energy density P / (v h t)",
+       [](S s) {
+         return s.laser ? energy_density(s.laser->power, s.laser->scan.speed, s.laser->scan.hatch,
+                                         s.result.spec.bed.layer_thickness)
+                        : kNaN;
+       }},
+      {"build_rate", "m^2/s", "area scanned per second, v h",
+       [](S s) { return s.laser ? build_rate(s.laser->scan.speed, s.laser->scan.hatch) : kNaN; }},
+      {"wall_time", "s", "elapsed time of the point's simulation",
+       [](S s) { return s.result.wall_seconds; }},
+      // Last, so that the records of stores written before it keep their positions.
+      {"sintering_window_fraction", "1",
+       "fraction of the hatched surface's particles whose peak temperature lies in the sintering "
+       "window [sintering temperature, liquidus)",
+       [](S s) { return s.region.in_window; }, 0.0, 1.0},
+  };
+  return table;
+}
+
+const Response* find_response(const std::string& name) {
+  for (const Response& response : responses()) {
+    if (response.name == name) return &response;
+  }
+  return nullptr;
+}
+
+std::size_t response_index(const std::string& name) {
+  const Response* response = find_response(name);
+  if (response == nullptr) throw std::logic_error("no response " + name);
+  return static_cast<std::size_t>(response - responses().data());
+}
 
 double energy_density(double power, double speed, double hatch, double layer) {
   return power / (speed * hatch * layer);
@@ -62,33 +146,13 @@ double build_rate(double speed, double hatch) {
 }
 
 std::vector<double> compute_responses(const simulation::SimulationResult& r) {
-  double peak_mean = kNaN, peak = kNaN;
-  for (const simulation::TimeSeriesRow& row : r.rows) {
-    peak_mean = std::isnan(peak_mean) ? row.bed.mean : std::max(peak_mean, row.bed.mean);
-  }
-  for (const double t : r.particles.peak_temperature)
-    peak = std::isnan(peak) ? t : std::max(peak, t);
   const engine::LaserSpec* laser = first_laser(r.spec);
-  const bool lasered = laser != nullptr && r.after_laser.has_value();
-  const RegionHistory history = laser ? region_history(r, *laser) : RegionHistory{};
-  const double std_surface = lasered ? r.after_laser->surface.standard_deviation : kNaN;
-  const double mean_surface = lasered ? r.after_laser->surface.mean : kNaN;
-  return {peak_mean,
-          r.rows.empty() ? kNaN : r.rows.back().bed.mean,
-          peak,
-          std_surface,
-          std_surface / mean_surface,
-          lasered ? r.after_laser->hatch_modulation : kNaN,
-          history.sintered,
-          history.molten,
-          history.time_above,
-          r.ledger.absorbed + r.ledger.imposed,
-          laser ? energy_density(laser->power, laser->scan.speed, laser->scan.hatch,
-                                 r.spec.bed.layer_thickness)
-                : kNaN,
-          laser ? build_rate(laser->scan.speed, laser->scan.hatch) : kNaN,
-          r.wall_seconds,
-          history.in_window};
+  const ResponseSource source{r, laser,
+                              laser != nullptr && r.after_laser ? &*r.after_laser : nullptr,
+                              laser ? region_history(r, *laser) : RegionHistory{}};
+  std::vector<double> values;
+  for (const Response& response : responses()) values.push_back(response.value(source));
+  return values;
 }
 
 }  // namespace dmls::campaign

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/campaign_store.hpp"
+#include "campaign/study_schema.hpp"
 #include "config/loader.hpp"
 
 namespace dmls::campaign {
@@ -166,7 +167,7 @@ MergeOutcome merge_partials(const fs::path& campaign, const std::vector<fs::path
   MergeOutcome outcome;
   outcome.partials = static_cast<int>(partials.size());
   for (const fs::path& partial : partials) merge_one(campaign, partial, outcome);
-  const config::Config config = config::load_input(campaign / "campaign.toml");
+  const config::Config config = config::load_input(campaign / "campaign.toml", study_schema());
   const Plan plan = plan_from_manifest(reference);
   const CampaignStore store(campaign, plan, config, false);
   store.write_tables(plan, config, store.records());

@@ -29,6 +29,7 @@
 #include "campaign/prediction.hpp"
 #include "campaign/slurm_script.hpp"
 #include "campaign/store_merge.hpp"
+#include "campaign/study_schema.hpp"
 #include "campaign/threaded_executor.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/report_command.hpp"
@@ -107,7 +108,8 @@ auto read_logged(const std::string& file, const Read& read) -> std::optional<dec
 
 /// Loads an input file; prints its problems and returns nullopt when it is rejected.
 std::optional<config::Config> load(const std::string& file) {
-  return read_logged(file, [](const std::string& f) { return config::load_input(f); });
+  return read_logged(
+      file, [](const std::string& f) { return config::load_input(f, campaign::study_schema()); });
 }
 
 /// A validation file, or nothing when it is wrong (its diagnostics printed).
@@ -507,7 +509,7 @@ int predict_command(const Arguments& args) {
 }
 
 int reference_command(const Arguments& args) {
-  const std::string text = config::input_reference_markdown(config::input_schema());
+  const std::string text = config::input_reference_markdown(campaign::study_schema());
   if (args.output.empty()) {
     std::cout << text;
     return kSuccess;

@@ -12,8 +12,8 @@ std::string entry_key(std::string_view array, std::size_t index, std::string_vie
   return fmt::format("{}[{}].{}", array, index, leaf);
 }
 
-Config::Config(std::string source_file, std::vector<Setting> settings)
-    : source_file_(std::move(source_file)), settings_(std::move(settings)) {}
+Config::Config(std::string source_file, std::vector<Setting> settings, const Schema& schema)
+    : source_file_(std::move(source_file)), settings_(std::move(settings)), schema_(&schema) {}
 
 const Setting* Config::find(std::string_view name) const {
   const auto it = std::find_if(settings_.begin(), settings_.end(),

@@ -44,9 +44,12 @@ std::string entry_key(std::string_view array, std::size_t index, std::string_vie
 
 class Config {
  public:
-  Config(std::string source_file, std::vector<Setting> settings);
+  /// `settings` are those of keys of `schema`, which must outlive the Config.
+  Config(std::string source_file, std::vector<Setting> settings, const Schema& schema);
 
   const std::string& source_file() const { return source_file_; }
+  /// The schema the input was read with (for the rules that need its other keys and sections).
+  const Schema& schema() const { return *schema_; }
   const std::vector<Setting>& settings() const { return settings_; }
   const Setting* find(std::string_view name) const;
   bool has_value(std::string_view name) const;
@@ -78,6 +81,7 @@ class Config {
 
   std::string source_file_;
   std::vector<Setting> settings_;
+  const Schema* schema_;  // a pointer, so that a Config stays copyable
 };
 
 /// A problem at `key`, located where the file set it (else at the whole file).

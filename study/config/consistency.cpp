@@ -359,7 +359,7 @@ class Rules {
   std::vector<std::string> response_list(const std::string& key) {
     const auto list = config_.optional_text(key);
     if (!list) return {};
-    const KeySpec* objective = input_schema().find_key("optimize.objective");
+    const KeySpec* objective = config_.schema().find_key("optimize.objective");
     std::vector<std::string> known;
     for (const std::string& name : name_list(*list)) {
       if (std::find(objective->choices.begin(), objective->choices.end(), name) !=
@@ -482,7 +482,7 @@ class Rules {
   /// itself, so the file holds no campaign section.
   void calibration() {
     for (const Setting& s : config_.settings()) {
-      const Section* section = input_schema().find_section(s.spec->section());
+      const Section* section = config_.schema().find_section(s.spec->section());
       if (s.origin == Origin::file && section != nullptr && section->campaign_only) {
         fail(s.name, "",
              "a calibration file holds no campaign sections ([campaign], [design], "
@@ -560,7 +560,8 @@ class Rules {
     for (const char* setting : {"at", "relative_to"}) {
       if (!config_.has_value(key(setting))) continue;
       try {
-        for (const Assignment& a : parse_assignments(config_.text(key(setting)), input_schema())) {
+        for (const Assignment& a :
+             parse_assignments(config_.text(key(setting)), config_.schema())) {
           if (parameters.count(a.key)) {
             fail(key(setting), "",
                  fmt::format("{} is a parameter being fitted; a setting cannot fix it", a.key));

@@ -5,7 +5,6 @@
 
 #include "key_builder.hpp"
 #include "material_presets.hpp"
-#include "response_catalogue.hpp"
 
 namespace dmls::config {
 
@@ -522,23 +521,13 @@ std::vector<KeySpec> wall_keys() {
   };
 }
 
-std::vector<std::string> response_names() {
+std::vector<std::string> response_names(const Vocabulary& vocabulary) {
   std::vector<std::string> names;
-  for (const ResponseSpec& response : response_specs()) {
-    names.push_back(response.name);
-  }
+  for (const NamedQuantity& response : vocabulary.responses) names.push_back(response.name);
   return names;
 }
 
-std::vector<NamedQuantity> response_quantities() {
-  std::vector<NamedQuantity> quantities;
-  for (const ResponseSpec& response : response_specs()) {
-    quantities.push_back({response.name, response.unit});
-  }
-  return quantities;
-}
-
-std::vector<KeySpec> campaign_keys() {
+std::vector<KeySpec> campaign_keys(const Vocabulary& vocabulary) {
   return {
       key("campaign.name")
           .text()
@@ -567,7 +556,7 @@ std::vector<KeySpec> campaign_keys() {
           .doc("responses kept in results.csv and campaign.h5, separated by commas; unset: all "
                "(every point's own record keeps all of them)"),
       key("campaign.threshold.response")
-          .choice(response_names())
+          .choice(response_names(vocabulary))
           .required()
           .doc("response a threshold applies to"),
       key("campaign.threshold.min")
@@ -579,7 +568,7 @@ std::vector<KeySpec> campaign_keys() {
           .optional()
           .doc("highest acceptable value, in the response's unit"),
       key("design.method")
-          .choice({"lhs", "sobol", "factorial", "list"})
+          .choice(vocabulary.design_methods)
           .fallback(std::string("lhs"))
           .doc("how design points are drawn"),
       key("design.samples")
@@ -626,7 +615,7 @@ std::vector<KeySpec> campaign_keys() {
           .doc("responses to fit, separated by commas; unset: every response that varies, "
                "except the derived columns and wall_time"),
       key("surrogate.model")
-          .choice({"auto", "linear", "interactions", "quadratic", "kriging"})
+          .choice(vocabulary.surrogate_models)
           .fallback(std::string("auto"))
           .doc("response-surface model; auto: best by leave-one-out"),
       key("surrogate.kernel")
@@ -642,7 +631,7 @@ std::vector<KeySpec> campaign_keys() {
           .fallback(false)
           .doc("fit a noise term (nugget) in the kriging model"),
       key("optimize.objective")
-          .choice(response_names())
+          .choice(response_names(vocabulary))
           .optional()
           .doc("response to optimise; unset: no optimisation"),
       key("optimize.sense")
@@ -650,7 +639,7 @@ std::vector<KeySpec> campaign_keys() {
           .fallback(std::string("minimize"))
           .doc("whether the objective is minimised or maximised"),
       key("optimize.trade_off")
-          .choice(response_names())
+          .choice(response_names(vocabulary))
           .optional()
           .doc("a second goal to trade the objective against (build_rate, energy_density or a "
                "response): pareto.csv and the report's front of the best objective at each level "
@@ -722,7 +711,7 @@ std::vector<KeySpec> campaign_keys() {
           .required()
           .doc("its value, within the factor's design bounds"),
       key("optimize.constraint.response")
-          .choice(response_names())
+          .choice(response_names(vocabulary))
           .required()
           .doc("response or derived column constrained"),
       key("optimize.constraint.min")
@@ -809,7 +798,7 @@ std::vector<KeySpec> campaign_keys() {
           .optional()
           .doc("standard deviation of the logarithm under a log-normal prior"),
       key("calibration.observation.response")
-          .choice(response_names())
+          .choice(response_names(vocabulary))
           .required()
           .doc("the response measured"),
       key("calibration.observation.at")
@@ -858,11 +847,11 @@ std::vector<KeySpec> campaign_keys() {
   };
 }
 
-std::vector<KeySpec> all_keys() {
+std::vector<KeySpec> all_keys(const Vocabulary& vocabulary) {
   std::vector<KeySpec> keys;
   for (auto part :
        {material_keys(), powder_keys(), bed_keys(), laser_keys(), thermal_keys(), atmosphere_keys(),
-        time_and_output_keys(), stage_keys(), wall_keys(), campaign_keys()}) {
+        time_and_output_keys(), stage_keys(), wall_keys(), campaign_keys(vocabulary)}) {
     keys.insert(keys.end(), part.begin(), part.end());
   }
   return keys;
@@ -870,9 +859,8 @@ std::vector<KeySpec> all_keys() {
 
 }  // namespace
 
-const Schema& input_schema() {
-  static const Schema schema(sections(), all_keys(), response_quantities());
-  return schema;
+Schema input_schema(const Vocabulary& vocabulary) {
+  return Schema(sections(), all_keys(vocabulary), vocabulary.responses);
 }
 
 }  // namespace dmls::config

@@ -92,7 +92,7 @@ class Resolver {
     fill_missing();
     sort_in_schema_order();
     if (diagnostics_.empty()) {
-      Config config(file_.string(), std::move(settings_));
+      Config config(file_.string(), std::move(settings_), schema_);
       std::vector<Diagnostic> problems = check_consistency(config);
       if (!problems.empty()) throw InputError(std::move(problems));
       return config;
@@ -570,7 +570,8 @@ class Resolver {
 
 }  // namespace
 
-Config parse_input(std::string_view text, const std::filesystem::path& file_name) {
+Config parse_input(std::string_view text, const std::filesystem::path& file_name,
+                   const Schema& schema) {
   toml::table root;
   try {
     root = toml::parse(text, file_name.string());
@@ -579,14 +580,16 @@ Config parse_input(std::string_view text, const std::filesystem::path& file_name
     throw InputError({file_name.string(), begin.line, begin.column}, "",
                      fmt::format("TOML syntax: {}", problem.description()));
   }
-  return Resolver(input_schema(), file_name).resolve(root);
+  return Resolver(schema, file_name).resolve(root);
 }
 
-Config load_input(const std::filesystem::path& file) {
-  return load_input_text(read_bounded(file, kMaximumInputBytes, {file.string(), 0, 0}), file);
+Config load_input(const std::filesystem::path& file, const Schema& schema) {
+  return load_input_text(read_bounded(file, kMaximumInputBytes, {file.string(), 0, 0}), file,
+                         schema);
 }
 
-Config load_input_text(const std::string& text, const std::filesystem::path& file) {
+Config load_input_text(const std::string& text, const std::filesystem::path& file,
+                       const Schema& schema) {
   check_toml_text(text, file);
   // An empty or comment-only file is most likely a mistake (the wrong file, one not yet
   // written); run as the whole default reference case it would run for minutes.
@@ -601,7 +604,7 @@ Config load_input_text(const std::string& text, const std::filesystem::path& fil
                      "this file sets nothing (an empty file is not the default reference case: "
                      "write the sections to run, e.g. [laser] power = \"300 W\")");
   }
-  return parse_input(text, file);
+  return parse_input(text, file, schema);
 }
 
 }  // namespace dmls::config

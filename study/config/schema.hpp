@@ -112,8 +112,19 @@ class Schema {
   std::vector<KeySpec> quantities_;  ///< the named quantities as unbounded real keys
 };
 
-/// The schema of dmls-study's simulation and campaign files.
-const Schema& input_schema();
+/// The names the schema offers whose lists belong to the layers above config/, which implement
+/// their entries: the campaign's responses (with their units: thresholds and constraints are
+/// written in them), the design methods and the surrogate models. The study gives them
+/// (campaign::study_schema) so that each list is kept once, where its entries are made.
+struct Vocabulary {
+  std::vector<NamedQuantity> responses;
+  std::vector<std::string> design_methods;    ///< design.method
+  std::vector<std::string> surrogate_models;  ///< surrogate.model
+};
+
+/// The schema of dmls-study's simulation, campaign and calibration files, offering `vocabulary`'s
+/// names.
+Schema input_schema(const Vocabulary& vocabulary);
 
 /// The most points a design may hold (design.samples' range; a factorial's levels^factors): a
 /// bound that keeps a mistyped count from filling the memory, far above any campaign of

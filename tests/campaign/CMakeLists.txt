@@ -5,6 +5,7 @@ target_sources(dmls_tests PRIVATE
   test_refusals.cpp
   test_campaign_scaling.cpp
   test_point_stages.cpp
+  test_responses.cpp
   test_refinement.cpp
   test_replicates.cpp
   test_hdf5_writer.cpp

@@ -13,9 +13,10 @@
 
 #include "campaign/campaign_plan.hpp"
 #include "campaign/campaign_store.hpp"
+#include "campaign/responses.hpp"
+#include "campaign/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
-#include "config/response_catalogue.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ class Store : public ::testing::Test {
   static dmls::config::Config campaign(int samples, const std::string& hatch = "0.06 mm") {
     std::string text = dmls::testing::tiny_campaign(samples);
     text.replace(text.find("hatch = \"0.06 mm\""), 17, "hatch = \"" + hatch + "\"");
-    return dmls::config::parse_input(text, "tiny.toml");
+    return dmls::config::parse_input(text, "tiny.toml", dmls::campaign::study_schema());
   }
   fs::path directory() const { return folder_ / "store"; }
 
@@ -51,7 +52,7 @@ PointRecord done_record(int id, int replicate, double first_response) {
   r.ok = true;
   r.bed = "bed-fingerprint";
   r.wall_seconds = 1.5;
-  r.responses.assign(dmls::config::response_specs().size(), 0.25);
+  r.responses.assign(dmls::campaign::responses().size(), 0.25);
   r.responses.front() = first_response;
   return r;
 }
@@ -65,7 +66,7 @@ TEST_F(Store, RecordsAreReadBackWholeByAResumedStore) {
     PointRecord failed;
     failed.id = 2;
     failed.error = "the spot is larger than the bed";
-    failed.responses.assign(dmls::config::response_specs().size(), NAN);
+    failed.responses.assign(dmls::campaign::responses().size(), NAN);
     store.record(failed);
     store.write_tables(plan, config, store.records());
   }

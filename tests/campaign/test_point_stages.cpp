@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
 #include "simulation/run_simulation.hpp"
@@ -15,11 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(PointStages, EachStageIsToldAsItBegins) {
-  // The tiny campaign's simulation input, without its [campaign] and [design] sections.
-  const std::string campaign = dmls::testing::tiny_campaign(2);
-  const std::size_t start = campaign.find("[material]");
-  const std::string input = campaign.substr(start, campaign.find("[design]") - start);
-  const dmls::config::Config config = dmls::config::parse_input(input, "tiny.toml");
+  const std::string input = dmls::testing::tiny_simulation();
+  const dmls::config::Config config =
+      dmls::config::parse_input(input, "tiny.toml", dmls::campaign::study_schema());
   const fs::path directory = fs::temp_directory_path() / "dmls_point_stages";
   fs::remove_all(directory);
   std::vector<std::string> stages;

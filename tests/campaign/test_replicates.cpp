@@ -11,6 +11,7 @@
 
 #include "campaign/point_means.hpp"
 #include "campaign/replicates.hpp"
+#include "campaign/study_schema.hpp"
 #include "config/loader.hpp"
 
 namespace {
@@ -53,7 +54,8 @@ TEST(Replicates, AReplicateSetsItsSeedAndAShiftWithinTheMargin) {
   std::ofstream(file) << "[campaign]\nseed = 5\nreplicates = 3\n[laser]\nhatch = \"0.3 mm\"\n"
                          "margin = \"0.1 mm\"\n[[design.factor]]\nkey = \"laser.power\"\n"
                          "min = \"100 W\"\nmax = \"200 W\"\n";
-  const dmls::config::Config campaign = dmls::config::load_input(file);
+  const dmls::config::Config campaign =
+      dmls::config::load_input(file, dmls::campaign::study_schema());
   const ReplicateSettings settings = read_replicates(campaign);
   EXPECT_EQ(settings.count, 3);
   EXPECT_TRUE(settings.random_placement) << "auto is random with replicates";

@@ -65,6 +65,13 @@ max = "1000 mm/s"
 )" + extra_factor;
 }
 
+/// The tiny campaign's simulation input, without its [campaign] and [design] sections: one run.
+inline std::string tiny_simulation() {
+  const std::string campaign = tiny_campaign(2);
+  const std::size_t start = campaign.find("[material]");
+  return campaign.substr(start, campaign.find("[design]") - start);
+}
+
 /// The tiny campaign on powder of 60 +- 0.5 um, which a layer thinner than about 60 um loses to
 /// the recoat's blade: the input is not refused (without a lower truncation the normal
 /// distribution may hold smaller particles), so only the bed's simulation finds it.

@@ -7,12 +7,13 @@
 #include <string_view>
 #include <vector>
 
+#include "campaign/study_schema.hpp"
 #include "config/loader.hpp"
 
 namespace dmls::config::testing {
 
 inline Config parse(std::string_view text) {
-  return parse_input(text, "case.toml");
+  return parse_input(text, "case.toml", dmls::campaign::study_schema());
 }
 
 /// The problems parse() reports for `text`; fails the test when the input is accepted.

@@ -13,6 +13,7 @@
 #include <string>
 #include <tuple>
 
+#include "campaign/study_schema.hpp"
 #include "config/input_file.hpp"
 #include "config/loader.hpp"
 #include "support/executable.hpp"
@@ -42,7 +43,7 @@ class InputFile : public ::testing::Test {
 /// The first diagnostic of loading `file`; fails the test when it loads.
 dmls::config::Diagnostic refusal(const fs::path& file) {
   try {
-    dmls::config::load_input(file);
+    dmls::config::load_input(file, dmls::campaign::study_schema());
   } catch (const InputError& e) {
     return e.diagnostics().front();
   }
@@ -68,7 +69,7 @@ TEST_F(InputFile, AFileAboveTheSizeLimitIsRefusedUnlessTheLimitIsRaised) {
                                                    dmls::config::kMaximumInputBytes)),
             std::string::npos);
   setenv("DMLS_MAX_INPUT_BYTES", std::to_string(2 * big.size()).c_str(), 1);
-  EXPECT_NO_THROW(dmls::config::load_input(file));
+  EXPECT_NO_THROW(dmls::config::load_input(file, dmls::campaign::study_schema()));
   unsetenv("DMLS_MAX_INPUT_BYTES");
 }
 
@@ -163,7 +164,7 @@ TEST_F(InputFile, CharactersTheTomlParserCannotReadAreRefusedAtTheirPlace) {
                               "\xEF\xBB\xBF# Gr\xC3\xB6\xC3\x9F"
                               "e\n[output]\ndirectory = \"Gr\xC3\xB6\xC3\x9F"
                               "e\"\n[laser]\npower = \"\"\"300 \\\n  W\"\"\"\n");
-  EXPECT_NO_THROW(dmls::config::load_input(file));
+  EXPECT_NO_THROW(dmls::config::load_input(file, dmls::campaign::study_schema()));
 }
 
 TEST_F(InputFile, AFileThatSetsNothingIsRefused) {

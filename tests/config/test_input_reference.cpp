@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "campaign/study_schema.hpp"
 #include "config/listing.hpp"
 
 namespace dmls::config {
@@ -16,17 +17,17 @@ TEST(InputReference, CommittedReferenceIsUpToDate) {
   ASSERT_TRUE(file) << "missing " << path;
   std::ostringstream committed;
   committed << file.rdbuf();
-  EXPECT_EQ(committed.str(), input_reference_markdown(input_schema()))
+  EXPECT_EQ(committed.str(), input_reference_markdown(dmls::campaign::study_schema()))
       << path << " is out of date; regenerate it with\n"
       << "  ./build/study/dmls-study reference -o docs/input-reference.md";
 }
 
 TEST(InputReference, ListsEverySectionAndKey) {
-  const std::string text = input_reference_markdown(input_schema());
-  for (const Section& section : input_schema().sections()) {
+  const std::string text = input_reference_markdown(dmls::campaign::study_schema());
+  for (const Section& section : dmls::campaign::study_schema().sections()) {
     EXPECT_NE(text.find(section.name), std::string::npos) << section.name;
   }
-  for (const KeySpec& key : input_schema().keys()) {
+  for (const KeySpec& key : dmls::campaign::study_schema().keys()) {
     EXPECT_NE(text.find("| `" + key.leaf() + "` |"), std::string::npos) << key.name;
   }
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "campaign/study_schema.hpp"
 #include "config/config_support.hpp"
 #include "config/loader.hpp"
 
@@ -353,7 +354,8 @@ TEST(Loader, ATableOfSizesIsRangeCheckedElementByElement) {
 }
 
 TEST(Loader, PathsAreRelativeToTheInputFile) {
-  const Config config = parse_input("[powder]\nfile = \"beds/bed.csv\"\n", "cases/a/case.toml");
+  const Config config = parse_input("[powder]\nfile = \"beds/bed.csv\"\n", "cases/a/case.toml",
+                                    dmls::campaign::study_schema());
   EXPECT_EQ(config.text("powder.file"), "cases/a/beds/bed.csv");
 }
 
@@ -362,9 +364,9 @@ TEST(Loader, LoadInputReadsFilesAndReportsUnreadableOnes) {
   std::filesystem::create_directories(folder);
   const auto file = folder / "case.toml";
   std::ofstream(file) << "[laser]\npower = \"111 W\"\n";
-  EXPECT_DOUBLE_EQ(load_input(file).real("laser.power"), 111.0);
+  EXPECT_DOUBLE_EQ(load_input(file, dmls::campaign::study_schema()).real("laser.power"), 111.0);
   try {
-    load_input(folder / "missing.toml");
+    load_input(folder / "missing.toml", dmls::campaign::study_schema());
     FAIL() << "a missing file was accepted";
   } catch (const InputError& rejected) {
     EXPECT_NE(rejected.diagnostics().at(0).format().find("missing.toml: error: cannot read"),

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/study_schema.hpp"
 #include "config/loader.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "simulation/plausibility.hpp"
@@ -15,7 +16,7 @@ namespace dmls::simulation {
 namespace {
 
 config::Config parse(const std::string& text) {
-  return config::parse_input(text, "case.toml");
+  return config::parse_input(text, "case.toml", dmls::campaign::study_schema());
 }
 
 std::vector<config::Diagnostic> warnings_of(const std::string& text) {

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "campaign/study_schema.hpp"
 #include "config/material_presets.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"
@@ -20,7 +21,6 @@ namespace {
 
 using dmls::config::edit_distance;
 using dmls::config::Fallback;
-using dmls::config::input_schema;
 using dmls::config::KeySpec;
 using dmls::config::Kind;
 using dmls::config::material_presets;
@@ -140,7 +140,7 @@ TEST(EditDistance, KnownDistances) {
 // ----- Schema::nearest ----------------------------------------------------------------------
 
 TEST(SchemaNearest, SuggestsTheMisspeltName) {
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   EXPECT_EQ(schema.nearest("laser.pwer"), "laser.power");
   EXPECT_EQ(schema.nearest("lazer"), "laser");
   EXPECT_EQ(schema.nearest("material.densty"), "material.density");
@@ -148,14 +148,14 @@ TEST(SchemaNearest, SuggestsTheMisspeltName) {
 }
 
 TEST(SchemaNearest, NothingForAFarName) {
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   EXPECT_EQ(schema.nearest("xyzzy"), "");
   EXPECT_EQ(schema.nearest("completely.unrelated.name"), "");
   EXPECT_EQ(schema.nearest("q"), "");
 }
 
 TEST(SchemaNearest, CandidatesRestrictTheSearch) {
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   EXPECT_EQ(schema.nearest("powr", {"power", "speed"}), "power");
   EXPECT_EQ(schema.nearest("sped", {"power", "speed"}), "speed");
   // laser.power is a key of the schema but not a candidate, and the candidates are far.
@@ -166,10 +166,10 @@ TEST(SchemaNearest, CandidatesRestrictTheSearch) {
   EXPECT_EQ(schema.nearest("laser.pwer", {"laser.margin"}), "");
 }
 
-// ----- properties of input_schema() ---------------------------------------------------------
+// ----- properties of the study's schema (campaign::study_schema) -----------------------------
 
 TEST(SchemaInput, KeysAreUniqueDescribedAndInADeclaredSection) {
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   ASSERT_FALSE(schema.keys().empty());
   std::set<std::string> names;
   for (const KeySpec& key : schema.keys()) {
@@ -188,7 +188,7 @@ TEST(SchemaInput, KeysAreUniqueDescribedAndInADeclaredSection) {
 }
 
 TEST(SchemaInput, DefaultsHaveTheKeysKindAndLieInTheirRange) {
-  for (const KeySpec& key : input_schema().keys()) {
+  for (const KeySpec& key : dmls::campaign::study_schema().keys()) {
     SCOPED_TRACE(key.name);
     if (key.fallback != Fallback::value) {
       EXPECT_FALSE(key.default_value.has_value()) << "a default that is never used";
@@ -239,12 +239,12 @@ TEST(SchemaInput, DefaultsHaveTheKeysKindAndLieInTheirRange) {
 }
 
 TEST(SchemaInput, ChoiceKeysHaveDistinctChoices) {
-  for (const KeySpec& key : input_schema().keys()) {
+  for (const KeySpec& key : dmls::campaign::study_schema().keys()) {
     if (key.kind != Kind::choice) continue;
     SCOPED_TRACE(key.name);
     // A table array's kind may have one choice so far ([[wall]] type = "mesh"): the key is there
     // so that files stay valid when the next kind is added.
-    const Section* section = input_schema().find_section(key.section());
+    const Section* section = dmls::campaign::study_schema().find_section(key.section());
     const bool discriminator = section && section->discriminator == key.leaf();
     EXPECT_GE(key.choices.size(), discriminator ? 1u : 2u);
     const std::set<std::string> distinct(key.choices.begin(), key.choices.end());
@@ -254,7 +254,7 @@ TEST(SchemaInput, ChoiceKeysHaveDistinctChoices) {
 
 TEST(SchemaInput, RealKeysHaveAValidUdunitsUnit) {
   const auto& units = dmls::config::UnitSystem::instance();
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   for (const KeySpec& key : schema.keys()) {
     if (key.kind != Kind::real && key.kind != Kind::real_list) continue;
     SCOPED_TRACE(key.name);
@@ -281,7 +281,7 @@ TEST(SchemaInput, RealKeysHaveAValidUdunitsUnit) {
 }
 
 TEST(SchemaInput, PresetChoicesAreThePresets) {
-  const KeySpec* preset = input_schema().find_key("material.preset");
+  const KeySpec* preset = dmls::campaign::study_schema().find_key("material.preset");
   ASSERT_NE(preset, nullptr);
   ASSERT_EQ(preset->kind, Kind::choice);
   std::vector<std::string> names;
@@ -291,7 +291,7 @@ TEST(SchemaInput, PresetChoicesAreThePresets) {
 }
 
 TEST(SchemaPresets, FillEveryPresetKeyWithAValueInRange) {
-  const auto& schema = input_schema();
+  const auto& schema = dmls::campaign::study_schema();
   const auto material = schema.keys_of("material");
   ASSERT_FALSE(material_presets().empty());
   for (const auto& preset : material_presets()) {

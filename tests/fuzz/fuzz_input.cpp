@@ -36,6 +36,7 @@
 #include "campaign/design_checks.hpp"
 #include "campaign/replicates.hpp"
 #include "campaign/response_models.hpp"
+#include "campaign/study_schema.hpp"
 #include "config/diagnostic.hpp"
 #include "config/listing.hpp"
 #include "config/loader.hpp"
@@ -97,7 +98,7 @@ void check_input(const std::string& text) {
     (void)dmls::validation::read_validation_text(text, kFile);
     return;
   }
-  const Config config = dmls::config::load_input_text(text, kFile);
+  const Config config = dmls::config::load_input_text(text, kFile, dmls::campaign::study_schema());
   (void)dmls::config::format_resolved(config);
   if (config.is_campaign()) check_campaign(config);
   (void)dmls::simulation::process_setup(config);

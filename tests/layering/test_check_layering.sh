@@ -61,7 +61,7 @@ planted study/campaign/campaign_store.cpp '#include "cli/command_line.hpp"' 1
 planted optimizer/kriging.cpp '#include "design/sobol_design.hpp"' 0
 planted reports/plot.cpp '#include "csv/csv_reader.hpp"' 0
 planted study/campaign/campaign_store.cpp '#include "optimizer/kriging.hpp"' 0
-planted study/config/loader.cpp '#include "config/response_catalogue.hpp"' 0
+planted study/config/loader.cpp '#include "config/units.hpp"' 0
 planted engine/particles.cpp '#include <fmt/format.h>' 0
 
 if [[ $failures -ne 0 ]]; then
