@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign/study_schema.hpp"
 #include "config/schema.hpp"
 #include "csv/csv_table.hpp"
 #include "design/maximin_latin_hypercube.hpp"
@@ -158,9 +159,9 @@ std::string campaign_text(const std::string& input_text, const CalibrationSettin
       "campaign", toml::table{{"name", name},
                               {"seed", static_cast<std::int64_t>(settings.seed)},
                               {"replicates", static_cast<std::int64_t>(settings.replicates)}});
-  root.insert_or_assign(
-      "design",
-      toml::table{{"method", "list"}, {"points", std::filesystem::absolute(points_file).string()}});
+  root.insert_or_assign("design",
+                        toml::table{{"method", campaign::kListedDesign},
+                                    {"points", std::filesystem::absolute(points_file).string()}});
   toml::array factors;
   for (std::size_t j = 0; j < plan.factors.size(); ++j) {
     factors.push_back(toml::table{

@@ -10,10 +10,6 @@
 
 #include "campaign/responses.hpp"
 #include "config/input_file.hpp"
-#include "design/full_factorial.hpp"
-#include "design/latin_hypercube.hpp"
-#include "design/maximin_latin_hypercube.hpp"
-#include "design/sobol_design.hpp"
 #include "optimizer/unit_cube.hpp"
 
 namespace dmls::campaign {
@@ -67,22 +63,13 @@ bool starts_with(const std::string& s, const char* prefix) {
 
 Eigen::MatrixXd read_points(const Config& c, const std::vector<Factor>& factors);
 
-Eigen::MatrixXd unit_design(const Config& c, const std::vector<Factor>& factors,
-                            std::optional<design::SpaceFillingReport>& report) {
-  const std::string& method = c.text("design.method");
-  const int k = static_cast<int>(factors.size());
-  const int n = static_cast<int>(c.integer("design.samples"));
-  const auto seed = static_cast<std::uint64_t>(c.integer("campaign.seed"));
+/// The points the design method draws, refused at the key that sets their number when the
+/// method cannot make them.
+design::Design unit_design(const Config& c, const DesignRequest& request, int factors) {
   try {
-    if (method == "sobol") return design::sobol_design(n, k);
-    if (method == "factorial")
-      return design::full_factorial(static_cast<int>(c.integer("design.levels")), k);
-    if (c.text("design.space_filling") == "none") return design::random_latin_hypercube(n, k, seed);
-    design::LatinHypercube lhs = design::maximin_latin_hypercube(n, k, seed);
-    report = lhs.report;
-    return lhs.points;
+    return request.method->points(request.samples, factors, request.seed, request.options);
   } catch (const std::invalid_argument& e) {
-    reject_at(c, method == "factorial" ? "design.levels" : "design.samples", e.what());
+    reject_at(c, "design." + std::string(request.method->size_option()), e.what());
   }
 }
 
@@ -121,17 +108,28 @@ Eigen::MatrixXd factor_values(const std::vector<Factor>& factors, const Eigen::M
   return values;
 }
 
+DesignRequest design_request(const Config& c) {
+  return {
+      design::find_design_method(c.text("design.method")),
+      static_cast<int>(c.integer("design.samples")),
+      static_cast<std::uint64_t>(c.integer("campaign.seed")),
+      {static_cast<int>(c.integer("design.levels")), c.text("design.space_filling") == "maximin"}};
+}
+
 Plan make_plan(const Config& c) {
   Plan plan;
   plan.name = c.optional_text("campaign.name")
                   .value_or(std::filesystem::path(c.source_file()).stem().string());
   plan.method = c.text("design.method");
   plan.factors = read_factors(c);
-  if (plan.method == "list") {
+  const DesignRequest request = design_request(c);
+  if (request.method != nullptr) {
+    design::Design unit = unit_design(c, request, static_cast<int>(plan.factors.size()));
+    plan.values = factor_values(plan.factors, unit.points);
+    plan.space_filling = unit.space_filling;
+  } else {  // listed points, in factor units: no method draws them
     plan.values = read_points(c, plan.factors);
     round_integer_factors(plan.factors, plan.values);
-  } else {
-    plan.values = factor_values(plan.factors, unit_design(c, plan.factors, plan.space_filling));
   }
   plan.origins.assign(static_cast<std::size_t>(plan.values.rows()), PointOrigin{});
   return plan;

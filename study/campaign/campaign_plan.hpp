@@ -7,13 +7,14 @@
 // and each point's bed fingerprint. Points whose beds have the same fingerprint share one bed.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config/config.hpp"
-#include "design/maximin_latin_hypercube.hpp"
+#include "design/design_method.hpp"
 
 namespace dmls::campaign {
 
@@ -53,6 +54,17 @@ struct Plan {
 };
 
 std::vector<Factor> read_factors(const config::Config& config);
+
+/// How the input asks for its design to be drawn: the method named by design.method (nullptr
+/// for points listed in a file, campaign::kListedDesign) and its arguments, for the design and
+/// for its extension when a finished campaign is asked for more samples.
+struct DesignRequest {
+  const design::DesignMethod* method = nullptr;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  design::DesignOptions options;
+};
+DesignRequest design_request(const config::Config& config);
 
 /// The design of the campaign; throws config::InputError naming the key when the design cannot
 /// be made (a sample count the method cannot produce, an unreadable points file, ...).

@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "campaign/campaign_analysis.hpp"
@@ -21,8 +22,6 @@
 #include "campaign/replicates.hpp"
 #include "campaign/response_models.hpp"
 #include "campaign/thread_sharing.hpp"
-#include "design/latin_hypercube.hpp"
-#include "design/maximin_latin_hypercube.hpp"
 #include "engine/dem_system.hpp"
 #include "simulation/run_simulation.hpp"
 
@@ -57,21 +56,18 @@ std::optional<BedCost> try_probe(const config::Config& point, int threads) {
   }
 }
 
-/// Extra points for a Latin-hypercube campaign asked for more samples than it ran: a maximin
-/// Latin hypercube of the missing count, seeded after the stored points (the union is no longer
-/// one Latin hypercube; docs/designs.md).
-Eigen::MatrixXd extra_points(const config::Config& c, const Plan& plan, Eigen::Index stored) {
-  const Eigen::Index missing = plan.values.rows() - stored;
-  if (plan.method == "sobol") return plan.values.bottomRows(missing);
-  const auto seed =
-      static_cast<std::uint64_t>(c.integer("campaign.seed")) + static_cast<std::uint64_t>(stored);
-  const Eigen::MatrixXd cube =
-      missing == 1 ? Eigen::MatrixXd(design::random_latin_hypercube(
-                         1, static_cast<int>(plan.factors.size()), seed))
-                   : design::maximin_latin_hypercube(static_cast<int>(missing),
-                                                     static_cast<int>(plan.factors.size()), seed)
-                         .points;
-  return factor_values(plan.factors, cube);
+/// Extra points, in factor units, for a campaign asked for more samples than it ran: the design
+/// method's extension of the stored points; nothing when its design cannot grow (a factorial
+/// grid, or listed points, which no method draws).
+std::optional<Eigen::MatrixXd> extra_points(const config::Config& c, const Plan& plan,
+                                            Eigen::Index stored) {
+  const DesignRequest request = design_request(c);
+  if (request.method == nullptr) return std::nullopt;
+  const std::optional<Eigen::MatrixXd> cube = request.method->extension(
+      static_cast<int>(stored), static_cast<int>(plan.values.rows()),
+      static_cast<int>(plan.factors.size()), request.seed, request.options);
+  if (!cube) return std::nullopt;
+  return factor_values(plan.factors, *cube);
 }
 
 std::vector<std::string> factor_keys(const Plan& plan) {
@@ -81,18 +77,19 @@ std::vector<std::string> factor_keys(const Plan& plan) {
 }
 
 /// The design read back from a manifest: the stored points, then extra points when the file asks
-/// for more samples of an extendable (lhs, sobol) design.
+/// for more samples of a design that can grow.
 void continue_design(const config::Config& config, Plan& plan, const nlohmann::json& points) {
   const auto n = static_cast<Eigen::Index>(points.size());
-  const bool extendable = plan.method == "lhs" || plan.method == "sobol";
-  if (!extendable || n >= plan.values.rows()) return;
+  if (n >= plan.values.rows()) return;
+  const std::optional<Eigen::MatrixXd> extra = extra_points(config, plan, n);
+  if (!extra) return;
   Eigen::MatrixXd values(plan.values.rows(), plan.values.cols());
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < values.cols(); ++j) {
       values(i, j) = points.at(static_cast<std::size_t>(i)).at(static_cast<std::size_t>(j));
     }
   }
-  values.bottomRows(plan.values.rows() - n) = extra_points(config, plan, n);
+  values.bottomRows(plan.values.rows() - n) = *extra;
   plan.values = values;
   plan.space_filling.reset();
 }
