@@ -142,9 +142,8 @@ std::vector<engine::StageSpec> stages(const Config& c) {
   if (!list.empty()) return list;
   // The reference cycle, each stage with the schema's defaults of the [[stage]] keys.
   for (const char* type : {"deposit", "recoat", "laser", "hold"}) {
-    list.push_back(stage_of_type(c, type, [](const char* leaf) {
-      return std::get<double>(
-          *config::input_schema().find_key(std::string("stage.") + leaf)->default_value);
+    list.push_back(stage_of_type(c, type, [&c](const char* leaf) {
+      return std::get<double>(*c.schema().find_key(std::string("stage.") + leaf)->default_value);
     }));
   }
   return list;

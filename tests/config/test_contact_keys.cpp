@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "campaign/campaign_plan.hpp"
+#include "campaign/study_schema.hpp"
 #include "config/config_support.hpp"
-#include "config/schema.hpp"
 #include "simulation/process_config.hpp"
 
 namespace dmls::config {
@@ -43,10 +43,10 @@ TEST(ContactKeys, HookeAndItsImpactSpeedReachTheEngineInSI) {
 }
 
 TEST(ContactKeys, TheChoicesAreTheEnginesRegistry) {
-  const KeySpec* normal = input_schema().find_key("contact.normal");
+  const KeySpec* normal = campaign::study_schema().find_key("contact.normal");
   ASSERT_NE(normal, nullptr);
   EXPECT_EQ(normal->choices, engine::sub_model_names(engine::kNormalModels));
-  EXPECT_EQ(input_schema().find_key("contact.rolling")->choices,
+  EXPECT_EQ(campaign::study_schema().find_key("contact.rolling")->choices,
             engine::sub_model_names(engine::kRollingModels));
   const std::vector<Diagnostic> unknown = problems_of("[contact]\nnormal = \"jkr\"\n");
   ASSERT_EQ(unknown.size(), 1u);
