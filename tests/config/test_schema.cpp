@@ -242,11 +242,13 @@ TEST(SchemaInput, ChoiceKeysHaveDistinctChoices) {
   for (const KeySpec& key : dmls::campaign::study_schema().keys()) {
     if (key.kind != Kind::choice) continue;
     SCOPED_TRACE(key.name);
-    // A table array's kind may have one choice so far ([[wall]] type = "mesh"): the key is there
-    // so that files stay valid when the next kind is added.
+    // A table array's kind may have one choice so far ([[wall]] type = "mesh"), and so may a
+    // contact sub-model family (contact.damping, contact.tangential, as LIGGGHTS names its
+    // `tangential history`): the key is there so that files stay valid when the next is added.
     const Section* section = dmls::campaign::study_schema().find_section(key.section());
     const bool discriminator = section && section->discriminator == key.leaf();
-    EXPECT_GE(key.choices.size(), discriminator ? 1u : 2u);
+    const bool sub_model_family = key.section() == "contact";
+    EXPECT_GE(key.choices.size(), discriminator || sub_model_family ? 1u : 2u);
     const std::set<std::string> distinct(key.choices.begin(), key.choices.end());
     EXPECT_EQ(distinct.size(), key.choices.size());
   }
