@@ -1,38 +1,38 @@
 # The campaign layer: input schema and loading, designs, runner, responses, store; and the
 # dmls-study command line. Uses the engine; the engine never uses it.
 add_library(dmls_study STATIC
-  campaign/analysis_hdf5.cpp
-  campaign/analysis_settings.cpp
-  campaign/better_point.cpp
-  campaign/campaign_analysis.cpp
+  campaign/store/analysis_hdf5.cpp
+  campaign/analyse/analysis_settings.cpp
+  campaign/analyse/better_point.cpp
+  campaign/analyse/campaign_analysis.cpp
   calibration/calibration_model.cpp
   calibration/calibration_plan.cpp
   calibration/calibration_run.cpp
   calibration/calibration_settings.cpp
-  campaign/campaign_front.cpp
-  campaign/campaign_optimum.cpp
-  campaign/campaign_jobs.cpp
-  campaign/campaign_plan.cpp
-  campaign/campaign_cost.cpp
+  campaign/analyse/campaign_front.cpp
+  campaign/analyse/campaign_optimum.cpp
+  campaign/execute/campaign_jobs.cpp
+  campaign/plan/campaign_plan.cpp
+  campaign/execute/campaign_cost.cpp
   campaign/campaign_runner.cpp
-  campaign/campaign_store.cpp
-  campaign/design_checks.cpp
-  campaign/interruption.cpp
-  campaign/mpi_launch.cpp
-  campaign/point_means.cpp
-  campaign/point_slice.cpp
-  campaign/prediction.cpp
-  campaign/refinement.cpp
-  campaign/replicates.cpp
-  campaign/response_models.cpp
-  campaign/responses.cpp
-  campaign/response_selection.cpp
-  campaign/sensitivity_tables.cpp
-  campaign/slurm_script.cpp
-  campaign/store_merge.cpp
-  campaign/study_schema.cpp
-  campaign/threaded_executor.cpp
-  campaign/surrogate_tables.cpp
+  campaign/store/campaign_store.cpp
+  campaign/plan/design_checks.cpp
+  campaign/execute/interruption.cpp
+  campaign/execute/mpi_launch.cpp
+  campaign/store/point_means.cpp
+  campaign/execute/point_slice.cpp
+  campaign/analyse/prediction.cpp
+  campaign/analyse/refinement.cpp
+  campaign/plan/replicates.cpp
+  campaign/analyse/response_models.cpp
+  campaign/plan/responses.cpp
+  campaign/plan/response_selection.cpp
+  campaign/analyse/sensitivity_tables.cpp
+  campaign/execute/slurm_script.cpp
+  campaign/store/store_merge.cpp
+  campaign/plan/study_schema.cpp
+  campaign/execute/threaded_executor.cpp
+  campaign/analyse/surrogate_tables.cpp
   config/config.cpp
   config/consistency.cpp
   config/smallest_particle.cpp
@@ -88,11 +88,11 @@ target_include_directories(dmls_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI's headers and a build without MPI simply leaves it out.
 if(DMLS_MPI)
   add_library(dmls_campaign_mpi STATIC
-    campaign/isolated_job.cpp
-    campaign/mpi_executor.cpp
-    campaign/mpi_messages.cpp
-    campaign/mpi_session.cpp
-    campaign/mpi_worker.cpp
+    campaign/execute/isolated_job.cpp
+    campaign/execute/mpi_executor.cpp
+    campaign/execute/mpi_messages.cpp
+    campaign/execute/mpi_session.cpp
+    campaign/execute/mpi_worker.cpp
   )
   target_link_libraries(dmls_campaign_mpi PUBLIC dmls_study MPI::MPI_C
                                           PRIVATE dmls_warnings spdlog::spdlog)

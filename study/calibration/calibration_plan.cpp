@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/schema.hpp"
 #include "csv/csv_table.hpp"
 #include "design/maximin_latin_hypercube.hpp"

@@ -14,7 +14,7 @@
 #include "calibration/calibration_model.hpp"
 #include "calibration/calibration_plan.hpp"
 #include "campaign/campaign_runner.hpp"
-#include "campaign/threaded_executor.hpp"
+#include "campaign/execute/threaded_executor.hpp"
 #include "config/loader.hpp"
 #include "csv/csv_reader.hpp"
 #include "csv/csv_table.hpp"

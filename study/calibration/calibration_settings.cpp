@@ -9,8 +9,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "campaign/responses.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/responses.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/input_file.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"

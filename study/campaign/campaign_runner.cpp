@@ -14,14 +14,14 @@
 #include <optional>
 #include <set>
 
-#include "campaign/campaign_analysis.hpp"
-#include "campaign/campaign_cost.hpp"
-#include "campaign/campaign_jobs.hpp"
-#include "campaign/design_checks.hpp"
-#include "campaign/interruption.hpp"
-#include "campaign/replicates.hpp"
-#include "campaign/response_models.hpp"
-#include "campaign/thread_sharing.hpp"
+#include "campaign/analyse/campaign_analysis.hpp"
+#include "campaign/execute/campaign_cost.hpp"
+#include "campaign/execute/campaign_jobs.hpp"
+#include "campaign/plan/design_checks.hpp"
+#include "campaign/execute/interruption.hpp"
+#include "campaign/plan/replicates.hpp"
+#include "campaign/analyse/response_models.hpp"
+#include "campaign/execute/thread_sharing.hpp"
 #include "engine/dem_system.hpp"
 #include "simulation/run_simulation.hpp"
 

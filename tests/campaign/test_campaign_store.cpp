@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "campaign/campaign_plan.hpp"
-#include "campaign/campaign_store.hpp"
-#include "campaign/responses.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/campaign_plan.hpp"
+#include "campaign/store/campaign_store.hpp"
+#include "campaign/plan/responses.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
 #include "simulation/run_simulation.hpp"

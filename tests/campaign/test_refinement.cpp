@@ -1,4 +1,4 @@
-// Tests of the points refinement must avoid (study/campaign/refinement.hpp): every finished point
+// Tests of the points refinement must avoid (study/campaign/analyse/refinement.hpp): every finished point
 // without a value of the objective, whatever its kind, and no other.
 
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <map>
 
-#include "campaign/refinement.hpp"
+#include "campaign/analyse/refinement.hpp"
 
 namespace {
 

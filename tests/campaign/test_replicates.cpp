@@ -1,5 +1,5 @@
-// Tests of the replicates' seeds and scan placement (study/campaign/replicates.hpp) and of the
-// statistics of a point's replicates (study/campaign/point_means.hpp), against hand-computed
+// Tests of the replicates' seeds and scan placement (study/campaign/plan/replicates.hpp) and of the
+// statistics of a point's replicates (study/campaign/store/point_means.hpp), against hand-computed
 // values and the defining properties.
 
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 #include <fstream>
 #include <set>
 
-#include "campaign/point_means.hpp"
-#include "campaign/replicates.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/store/point_means.hpp"
+#include "campaign/plan/replicates.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/loader.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
-// Tests of the response table (study/campaign/responses.hpp) and of the input's names that come
-// from the tables above config/ (study/campaign/study_schema.hpp): every response computes on a
+// Tests of the response table (study/campaign/plan/responses.hpp) and of the input's names that come
+// from the tables above config/ (study/campaign/plan/study_schema.hpp): every response computes on a
 // small finished simulation, and the schema offers exactly the responses, design methods and
 // surrogate models that exist.
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "campaign/responses.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/responses.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
 #include "design/design_method.hpp"

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/loader.hpp"
 
 namespace dmls::config::testing {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "campaign/campaign_plan.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/campaign_plan.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/config_support.hpp"
 #include "simulation/process_config.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <tuple>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/input_file.hpp"
 #include "config/loader.hpp"
 #include "support/executable.hpp"

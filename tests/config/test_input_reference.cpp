@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/listing.hpp"
 
 namespace dmls::config {

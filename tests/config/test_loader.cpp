@@ -7,7 +7,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/config_support.hpp"
 #include "config/loader.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/loader.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "simulation/plausibility.hpp"

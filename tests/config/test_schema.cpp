@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "campaign/study_schema.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/material_presets.hpp"
 #include "config/schema.hpp"
 #include "config/units.hpp"

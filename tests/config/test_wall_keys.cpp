@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "campaign/campaign_plan.hpp"
+#include "campaign/plan/campaign_plan.hpp"
 #include "config/config_support.hpp"
 #include "simulation/process_config.hpp"
 

@@ -31,12 +31,12 @@
 #include <typeinfo>
 #include <vector>
 
-#include "campaign/analysis_settings.hpp"
-#include "campaign/campaign_plan.hpp"
-#include "campaign/design_checks.hpp"
-#include "campaign/replicates.hpp"
-#include "campaign/response_models.hpp"
-#include "campaign/study_schema.hpp"
+#include "campaign/analyse/analysis_settings.hpp"
+#include "campaign/plan/campaign_plan.hpp"
+#include "campaign/plan/design_checks.hpp"
+#include "campaign/plan/replicates.hpp"
+#include "campaign/analyse/response_models.hpp"
+#include "campaign/plan/study_schema.hpp"
 #include "config/diagnostic.hpp"
 #include "config/listing.hpp"
 #include "config/loader.hpp"

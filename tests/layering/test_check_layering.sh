@@ -40,7 +40,7 @@ planted() {
 }
 
 planted engine/vec3.hpp '#include "reports/report.hpp"' 1
-planted engine/particles.cpp '#include "campaign/responses.hpp"' 1
+planted engine/particles.cpp '#include "campaign/plan/responses.hpp"' 1
 planted engine/particles.cpp '#include "optimizer/kriging.hpp"' 1
 planted engine/particles.cpp '#include <config/config.hpp>' 1
 planted optimizer/kriging.cpp '#include "engine/vec3.hpp"' 1
@@ -48,19 +48,19 @@ planted optimizer/kriging.cpp '#include "simulation/run_simulation.hpp"' 1
 planted optimizer/design/sobol_design.cpp '#include "optimizer/kriging.hpp"' 1
 planted csv/csv_table.cpp '#include "reports/report.hpp"' 1
 planted reports/plot.cpp '#include "engine/vec3.hpp"' 1
-planted reports/plot.cpp '#include "campaign/campaign_store.hpp"' 1
-planted reports/plot.cpp '#include "../study/campaign/campaign_store.hpp"' 1
-planted study/config/loader.cpp '#include "campaign/responses.hpp"' 1
+planted reports/plot.cpp '#include "campaign/store/campaign_store.hpp"' 1
+planted reports/plot.cpp '#include "../study/campaign/store/campaign_store.hpp"' 1
+planted study/config/loader.cpp '#include "campaign/plan/responses.hpp"' 1
 planted study/config/loader.cpp '#include "simulation/run_simulation.hpp"' 1
 planted study/config/loader.cpp '#include "calibration/calibration_plan.hpp"' 1
 planted study/config/loader.cpp '#include "validation/validation_case.hpp"' 1
 planted study/config/loader.cpp '#include "optimizer/nlopt_support.hpp"' 1
-planted study/simulation/run_simulation.cpp '#include "campaign/responses.hpp"' 1
-planted study/campaign/campaign_store.cpp '#include "cli/command_line.hpp"' 1
+planted study/simulation/run_simulation.cpp '#include "campaign/plan/responses.hpp"' 1
+planted study/campaign/store/campaign_store.cpp '#include "cli/command_line.hpp"' 1
 # Allowed directions pass.
 planted optimizer/kriging.cpp '#include "design/sobol_design.hpp"' 0
 planted reports/plot.cpp '#include "csv/csv_reader.hpp"' 0
-planted study/campaign/campaign_store.cpp '#include "optimizer/kriging.hpp"' 0
+planted study/campaign/store/campaign_store.cpp '#include "optimizer/kriging.hpp"' 0
 planted study/config/loader.cpp '#include "config/units.hpp"' 0
 planted engine/particles.cpp '#include <fmt/format.h>' 0
 
