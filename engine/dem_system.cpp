@@ -73,33 +73,14 @@ void DemSystem::add_particles(const std::vector<ParticleState>& added) {
 
 void DemSystem::run(std::int64_t steps) {
   if (steps <= 0) return;
-  const int most = omp_get_max_threads();
-  if (!settings_.adapt_threads || most == 1) {
+  if (!settings_.adapt_threads) {
     run_steps(steps);
     return;
   }
-  if (governor_.most() != most) governor_ = ThreadGovernor(most);
-  // The caller's thread count comes back however the run ends (a blow-up throws).
-  struct Restore {
-    int threads;
-    ~Restore() { omp_set_num_threads(threads); }
-  } restore{most};
-  // Short runs and small systems (whose kernels mostly run serially) are not timed: they run on
-  // the governor's choice as it stands.
-  if (steps < ThreadGovernor::kFewestSteps ||
-      static_cast<std::int64_t>(particles_.size()) < kMinParallelLoop) {
-    omp_set_num_threads(governor_.choice());
-    run_steps(steps);
-    return;
-  }
-  while (steps > 0) {
-    const std::int64_t chunk = std::min(steps, governor_.chunk_steps());
-    omp_set_num_threads(governor_.threads());
-    const double start = omp_get_wtime();
-    run_steps(chunk);
-    governor_.record(chunk, omp_get_wtime() - start);
-    steps -= chunk;
-  }
+  // Small systems (whose kernels mostly run serially) are not timed: they run on the governor's
+  // choice as it stands.
+  const bool timed = static_cast<std::int64_t>(particles_.size()) >= kMinParallelLoop;
+  run_governed(governor_, steps, timed, [this](std::int64_t chunk) { run_steps(chunk); });
 }
 
 void DemSystem::run_steps(std::int64_t steps) {

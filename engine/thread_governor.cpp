@@ -1,5 +1,7 @@
 #include "engine/thread_governor.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,6 +35,34 @@ void ThreadGovernor::record(std::int64_t steps, double seconds) {
     }
   }
   phase_ = {};
+}
+
+void run_governed(ThreadGovernor& governor, std::int64_t steps, bool timed,
+                  const std::function<void(std::int64_t)>& run) {
+  if (steps <= 0) return;
+  const int most = omp_get_max_threads();
+  if (most == 1) {
+    run(steps);
+    return;
+  }
+  if (governor.most() != most) governor = ThreadGovernor(most);
+  struct Restore {
+    int threads;
+    ~Restore() { omp_set_num_threads(threads); }
+  } restore{most};
+  if (!timed || steps < ThreadGovernor::kFewestSteps) {
+    omp_set_num_threads(governor.choice());
+    run(steps);
+    return;
+  }
+  while (steps > 0) {
+    const std::int64_t chunk = std::min(steps, governor.chunk_steps());
+    omp_set_num_threads(governor.threads());
+    const double start = omp_get_wtime();
+    run(chunk);
+    governor.record(chunk, omp_get_wtime() - start);
+    steps -= chunk;
+  }
 }
 
 }  // namespace dmls::engine

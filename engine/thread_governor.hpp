@@ -2,6 +2,7 @@
 // How many threads the next steps run on, chosen from how fast the last ones ran.
 
 #include <cstdint>
+#include <functional>
 
 namespace dmls::engine {
 
@@ -64,5 +65,14 @@ class ThreadGovernor {
   double choice_rate_ = 0.0;          ///< steps per second, the choice's over its last phase
   double last_rate_[2] = {0.0, 0.0};  ///< the latest chunk's on one thread [0] and on the team [1]
 };
+
+/// Runs `steps` steps through `run(chunk)`, which runs `chunk` of them, in timed chunks of about
+/// kChunkSeconds on `governor`'s thread counts (omp_set_num_threads before each; the caller's
+/// count comes back however the run ends). Untimed (`timed` false: a short run, a small system
+/// whose loops run serially) the steps run as one chunk on the governor's choice. A governor
+/// whose team is not omp_get_max_threads() starts over with that team; with one thread, `run`
+/// runs the steps as they are.
+void run_governed(ThreadGovernor& governor, std::int64_t steps, bool timed,
+                  const std::function<void(std::int64_t)>& run);
 
 }  // namespace dmls::engine

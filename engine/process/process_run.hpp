@@ -130,6 +130,9 @@ class ProcessRun {
   /// The thread-count governor of the last mechanical stage, handed to the next (unset before the
   /// first: its system starts one).
   std::optional<ThreadGovernor> governor_;
+  /// The laser and hold stages' own (a thermal step's rate is not a mechanical one's); it takes
+  /// the team at its first stage.
+  ThreadGovernor thermal_governor_{1};
   double beam_missed_ = 0.0;
   double time_ = 0.0;
   double next_sample_ = 0.0;

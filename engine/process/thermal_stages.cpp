@@ -17,16 +17,24 @@
 #include "engine/laser/surface_beam.hpp"
 #include "engine/laser/surface_depth.hpp"
 #include "engine/laser/top_view.hpp"
+#include "engine/parallel.hpp"
 #include "engine/process/bed_walls.hpp"
 #include "engine/process/process_run.hpp"
 #include "engine/thermal/thermal_contacts.hpp"
 #include "engine/thermal/thermal_solver.hpp"
+#include "engine/thread_governor.hpp"
 
 namespace dmls::engine {
 
 namespace {
 
 /// The frozen bed of a thermal stage: walls, contacts and the solver.
+/// Whether the thermal steps of a bed of `p` are timed by the governor: below kMinParallelLoop
+/// particles their loops run serially, and the thread count changes nothing.
+bool governed(const Particles& p) {
+  return static_cast<std::int64_t>(p.size()) >= kMinParallelLoop;
+}
+
 struct FrozenBed {
   std::vector<Wall> walls;
   ThermalContacts contacts;
@@ -120,35 +128,38 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const std::int64_t steps = step_count(path.duration(), step.step);
   const double dt = path.duration() / static_cast<double>(steps);
   const double sub = dt / step.substeps;
-  for (std::int64_t n = 0; n < steps; ++n) {
-    for (int k = 0; k < step.substeps; ++k) {
-      const double t = static_cast<double>(n) * dt + k * sub;
-      const BeamPose pose = path.at(t);
-      if (surface) {
-        std::fill(power.begin(), power.end(), 0.0);
-        missed += deposit_beam(*bed.view, beam, pose, power).missed * sub;
-        bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(&power));
-      } else {
-        bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(nullptr));
-        rosenthal_targets(particles_, field, path.at(t + sub), depth, target);
-        bed.solver.impose(particles_, target, s.keep_maximum);
+  std::int64_t n = 0;
+  run_governed(thermal_governor_, steps, governed(particles_), [&](std::int64_t chunk) {
+    for (const std::int64_t end = n + chunk; n < end; ++n) {
+      for (int k = 0; k < step.substeps; ++k) {
+        const double t = static_cast<double>(n) * dt + k * sub;
+        const BeamPose pose = path.at(t);
+        if (surface) {
+          std::fill(power.begin(), power.end(), 0.0);
+          missed += deposit_beam(*bed.view, beam, pose, power).missed * sub;
+          bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(&power));
+        } else {
+          bed.solver.step(particles_, bed.contacts, bed.walls, sub, bed.inputs(nullptr));
+          rosenthal_targets(particles_, field, path.at(t + sub), depth, target);
+          bed.solver.impose(particles_, target, s.keep_maximum);
+        }
+        ++report.steps;
       }
-      ++report.steps;
+      time_ = start + static_cast<double>(n + 1) * dt;
+      const BeamPose now = path.at(time_ - start);
+      beam_x_ = now.x;
+      beam_y_ = now.y;
+      beam_on_ = now.on;
+      // Measuring the stored energy sums every particle's enthalpy: only when someone looks.
+      if (observation_due() || n + 1 == steps) {
+        ledger_ = before;
+        ledger_ += bed.solver.ledger(particles_);
+      }
+      beam_missed_ += missed;
+      missed = 0.0;
+      observe(report.type);
     }
-    time_ = start + static_cast<double>(n + 1) * dt;
-    const BeamPose now = path.at(time_ - start);
-    beam_x_ = now.x;
-    beam_y_ = now.y;
-    beam_on_ = now.on;
-    // Measuring the stored energy sums every particle's enthalpy: only when someone looks.
-    if (observation_due() || n + 1 == steps) {
-      ledger_ = before;
-      ledger_ += bed.solver.ledger(particles_);
-    }
-    beam_missed_ += missed;
-    missed = 0.0;
-    observe(report.type);
-  }
+  });
   beam_on_ = false;
   report.time_step = step.step;
   report.contacts = bed.contacts.pairs();
@@ -166,18 +177,22 @@ void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
   const double start = time_;
   const std::int64_t steps = step_count(s.duration, step.step);
   const double dt = s.duration / static_cast<double>(steps);
-  for (std::int64_t n = 0; n < steps; ++n) {
-    for (int k = 0; k < step.substeps; ++k) {
-      bed.solver.step(particles_, bed.contacts, bed.walls, dt / step.substeps, bed.inputs(nullptr));
-      ++report.steps;
+  std::int64_t n = 0;
+  run_governed(thermal_governor_, steps, governed(particles_), [&](std::int64_t chunk) {
+    for (const std::int64_t end = n + chunk; n < end; ++n) {
+      for (int k = 0; k < step.substeps; ++k) {
+        bed.solver.step(particles_, bed.contacts, bed.walls, dt / step.substeps,
+                        bed.inputs(nullptr));
+        ++report.steps;
+      }
+      time_ = start + static_cast<double>(n + 1) * dt;
+      if (observation_due() || n + 1 == steps) {
+        ledger_ = before;
+        ledger_ += bed.solver.ledger(particles_);
+      }
+      observe(report.type);
     }
-    time_ = start + static_cast<double>(n + 1) * dt;
-    if (observation_due() || n + 1 == steps) {
-      ledger_ = before;
-      ledger_ += bed.solver.ledger(particles_);
-    }
-    observe(report.type);
-  }
+  });
   report.time_step = step.step;
   report.contacts = bed.contacts.pairs();
   report.note = step.note;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -101,6 +103,40 @@ TEST(ThermalSolver, FixedTemperatureWallDrainsHeatAndTheLedgerCloses) {
               1e-9 * books.lost_to_walls);
   EXPECT_GT(books.lost_to_walls, 0.0);
   EXPECT_LT(std::abs(books.imbalance()), 1e-9 * books.lost_to_walls);
+}
+
+/// A cube of 16^3 touching spheres, hot at one corner, after `steps` explicit steps on
+/// `threads` threads: above the size at which the solver's loops run in parallel.
+std::vector<double> lattice_after(int threads, int steps) {
+  Particles p;
+  const double pitch = 2 * kRadius - 0.5e-6;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j)
+      for (int k = 0; k < 16; ++k) {
+        p.add({.position = {i * pitch, j * pitch, k * pitch},
+               .radius = kRadius,
+               .density = 7800.0,
+               .temperature = i + j + k < 6 ? 1500.0 : 300.0});
+      }
+  const std::vector<Material> materials{steel()};
+  const ThermalContacts c = contacts_of(p, materials);
+  ThermalSolver solver(materials, {}, p);
+  const double dt = 0.5 * solver.stable_step(p, c, {});
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  for (int s = 0; s < steps; ++s) solver.step(p, c, {}, dt);
+  omp_set_num_threads(before);
+  return p.temperature;
+}
+
+TEST(ThermalSolver, TemperaturesAreBitIdenticalForAnyThreadCount) {
+  // The thermal stages change their thread count while they run (ThreadGovernor): the steps must
+  // give the same numbers on any.
+  const std::vector<double> one = lattice_after(1, 40);
+  const std::vector<double> two = lattice_after(2, 40);
+  ASSERT_EQ(one.size(), 4096u);
+  EXPECT_GT(*std::max_element(one.begin() + 1000, one.end()), 300.0) << "no heat spread";
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << "particle " << i;
 }
 
 TEST(ThermalSolver, SourceEnergyIsStoredAndFlagsFollowThePeak) {
