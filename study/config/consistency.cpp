@@ -226,9 +226,10 @@ class Rules {
   void contact_model() {
     if (config_.text("contact.normal") == "hooke" && config_.flag("thermal.area_correction")) {
       fail("thermal.area_correction", "contact.normal",
-           "rescales a Hertz overlap to the true modulus, but contact.normal = \"hooke\" makes "
-           "linear-spring overlaps; set thermal.area_correction = false (the contact area then "
-           "follows the spring's overlap) or contact.normal = \"hertz\"");
+           "thermal.area_correction (on unless set false) rescales a Hertz overlap to the true "
+           "modulus, but contact.normal = \"hooke\" makes linear-spring overlaps; set "
+           "thermal.area_correction = false (the contact area then follows the spring's overlap) "
+           "or contact.normal = \"hertz\"");
     }
   }
 
