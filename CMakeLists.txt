@@ -32,9 +32,14 @@ if(DMLS_SANITIZE)
   # At -O1 whatever the build type: -O0 makes the sanitized tests ten times slower, -O3 doubles
   # the sanitized compile. GCC 12 then reports maybe-uninitialized falsely inside std::regex and
   # std::function, so that warning is off in sanitized builds only.
-  target_compile_options(dmls_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                 -fno-sanitize-recover=undefined -O1 -g1
-                                                 -Wno-maybe-uninitialized)
+  # A target whose DMLS_UNSANITIZED property is on (the optimizer, the designs, the reports: what
+  # the sanitized tests, the engine's and the loader's and store's, do not test) is compiled at
+  # -O1 without the sanitizers, which halves its compile; the executables link the runtimes.
+  set(dmls_instrumented "$<NOT:$<BOOL:$<TARGET_PROPERTY:DMLS_UNSANITIZED>>>")
+  target_compile_options(dmls_warnings INTERFACE
+                         $<${dmls_instrumented}:-fsanitize=address,undefined>
+                         $<${dmls_instrumented}:-fno-sanitize-recover=undefined>
+                         -fno-omit-frame-pointer -O1 -g1 -Wno-maybe-uninitialized)
   target_link_options(dmls_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -101,6 +106,9 @@ add_subdirectory(optimizer)
 add_subdirectory(csv)
 add_subdirectory(reports)
 add_subdirectory(study)
+if(DMLS_SANITIZE)
+  set_target_properties(dmls_optimizer dmls_design dmls_reports PROPERTIES DMLS_UNSANITIZED ON)
+endif()
 
 if(DMLS_BUILD_TESTS)
   enable_testing()

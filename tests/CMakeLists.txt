@@ -98,8 +98,10 @@ gtest_discover_tests(dmls_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
 add_executable(dmls_validation_tests validation/test_validation_cases.cpp
   validation/test_zbs_correlation.cpp validation/test_gas_gap_reference.cpp)
 target_link_libraries(dmls_validation_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
+# COST: without the timings of an earlier run (a fresh clone: CI) CTest starts the costliest
+# first, so that the longest cases (the reduced hopper takes 80 s) do not run alone at the end.
 gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation
-                     ${DMLS_TEST_ENVIRONMENT})
+                     COST 60 ${DMLS_TEST_ENVIRONMENT})
 
 # The reports end to end: a tiny campaign, its report, plots and ParaView files (CTest label
 # `integration`).
@@ -114,7 +116,8 @@ add_dependencies(dmls_report_tests dmls-study)
 # One CTest test for the whole binary: its tests share one campaign run (SetUpTestSuite), which
 # CTest would otherwise repeat in a process per test.
 add_test(NAME ReportOfACampaign COMMAND dmls_report_tests)
-set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration ${DMLS_TEST_ENVIRONMENT})
+set_tests_properties(ReportOfACampaign PROPERTIES LABELS integration COST 30
+                                                  ${DMLS_TEST_ENVIRONMENT})
 
 # The layering of docs/architecture.md: scripts/check-layering.sh passes on this tree and refuses
 # copies of it with a forbidden include planted (CTest label `layering`; CI also runs the check
