@@ -13,7 +13,7 @@ endif()
 option(DMLS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DMLS_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(DMLS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DMLS_SANITIZE_ALL "With DMLS_SANITIZE: the optimizer, designs and reports too" OFF)
+option(DMLS_SANITIZE_ALL "With DMLS_SANITIZE: the reports too" OFF)
 option(DMLS_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 option(DMLS_FUZZ "Build the libFuzzer target of the input loader (tests/fuzz/; clang only)" OFF)
 
@@ -33,10 +33,9 @@ if(DMLS_SANITIZE)
   # At -O1 whatever the build type: -O0 makes the sanitized tests ten times slower, -O3 doubles
   # the sanitized compile. GCC 12 then reports maybe-uninitialized falsely inside std::regex and
   # std::function, so that warning is off in sanitized builds only.
-  # A target whose DMLS_UNSANITIZED property is on (the optimizer, the designs, the reports: what
-  # CI's sanitized tests, the engine's and the loader's and store's, do not test; unless
-  # DMLS_SANITIZE_ALL) is compiled at -O1 without the sanitizers, which halves its compile; the
-  # executables link the runtimes.
+  # A target whose DMLS_UNSANITIZED property is on (the reports, which CI's sanitized tests, the
+  # engine's and the loader's and store's, do not test; unless DMLS_SANITIZE_ALL) is compiled at
+  # -O1 without the sanitizers, which halves its compile; the executables link the runtimes.
   set(dmls_instrumented "$<NOT:$<BOOL:$<TARGET_PROPERTY:DMLS_UNSANITIZED>>>")
   target_compile_options(dmls_warnings INTERFACE
                          $<${dmls_instrumented}:-fsanitize=address,undefined>
@@ -109,7 +108,9 @@ add_subdirectory(csv)
 add_subdirectory(reports)
 add_subdirectory(study)
 if(DMLS_SANITIZE AND NOT DMLS_SANITIZE_ALL)
-  set_target_properties(dmls_optimizer dmls_design dmls_reports PROPERTIES DMLS_UNSANITIZED ON)
+  # Only the reports: a library that hands Eigen objects to instrumented code (the optimizer,
+  # the designs) must be instrumented too, or Eigen's aligned allocations are freed out of bounds.
+  set_target_properties(dmls_reports PROPERTIES DMLS_UNSANITIZED ON)
 endif()
 
 if(DMLS_BUILD_TESTS)
