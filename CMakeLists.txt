@@ -36,11 +36,16 @@ if(DMLS_SANITIZE)
   # A target whose DMLS_UNSANITIZED property is on (the reports, which CI's sanitized tests, the
   # engine's and the loader's and store's, do not test; unless DMLS_SANITIZE_ALL) is compiled at
   # -O1 without the sanitizers, which halves its compile; the executables link the runtimes.
+  # A target whose DMLS_SANITIZED_AT_O0 property is on (the study layer, the optimizer and the
+  # designs, unless DMLS_SANITIZE_ALL: CI's sanitized tests run only their input, store and
+  # bookkeeping code, never a fit or a long loop) is compiled at -O0, a third quicker than -O1.
   set(dmls_instrumented "$<NOT:$<BOOL:$<TARGET_PROPERTY:DMLS_UNSANITIZED>>>")
+  set(dmls_at_o0 "$<BOOL:$<TARGET_PROPERTY:DMLS_SANITIZED_AT_O0>>")
   target_compile_options(dmls_warnings INTERFACE
                          $<${dmls_instrumented}:-fsanitize=address,undefined>
                          $<${dmls_instrumented}:-fno-sanitize-recover=undefined>
-                         -fno-omit-frame-pointer -O1 -g1 -Wno-maybe-uninitialized)
+                         -fno-omit-frame-pointer $<IF:${dmls_at_o0},-O0,-O1> -g1
+                         -Wno-maybe-uninitialized)
   target_link_options(dmls_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -110,7 +115,13 @@ add_subdirectory(study)
 if(DMLS_SANITIZE AND NOT DMLS_SANITIZE_ALL)
   # Only the reports: a library that hands Eigen objects to instrumented code (the optimizer,
   # the designs) must be instrumented too, or Eigen's aligned allocations are freed out of bounds.
+  # And the layers above the engine at -O0 (dmls_input_store_tests too, tests/CMakeLists.txt).
   set_target_properties(dmls_reports PROPERTIES DMLS_UNSANITIZED ON)
+  set_target_properties(dmls_study dmls_cli dmls-study dmls_optimizer dmls_design PROPERTIES
+                        DMLS_SANITIZED_AT_O0 ON)
+  if(TARGET dmls_campaign_mpi)
+    set_target_properties(dmls_campaign_mpi PROPERTIES DMLS_SANITIZED_AT_O0 ON)
+  endif()
 endif()
 
 if(DMLS_BUILD_TESTS)

@@ -4,6 +4,16 @@ include(GoogleTest)
 # never oversubscribe the cores (tests of thread counts set their own).
 set(DMLS_TEST_ENVIRONMENT ENVIRONMENT OMP_NUM_THREADS=1)
 
+# The tests' own code is compiled at -O1 whatever the build type: what they time and stress is in
+# the libraries (built as configured), and -O3 would make their compile half as long again.
+# (Sanitized builds choose their levels in dmls_warnings, CMakeLists.txt.) At -O1 GCC 12 reports
+# maybe-uninitialized falsely inside Eigen's copies, so that warning is off for the tests.
+add_library(dmls_test_options INTERFACE)
+if(NOT DMLS_SANITIZE)
+  target_compile_options(dmls_test_options INTERFACE -O1 -Wno-maybe-uninitialized)
+endif()
+target_link_libraries(dmls_test_options INTERFACE dmls_warnings GTest::gtest_main)
+
 # Unit and property tests of the engine alone: their own binary, so that CI can build and run
 # them under the sanitizers without the rest (CTest label `engine`).
 add_executable(dmls_engine_tests
@@ -21,7 +31,7 @@ add_subdirectory(insertion)
 add_subdirectory(laser)
 add_subdirectory(thermal)
 add_subdirectory(process)
-target_link_libraries(dmls_engine_tests PRIVATE dmls_engine dmls_warnings GTest::gtest_main)
+target_link_libraries(dmls_engine_tests PRIVATE dmls_engine dmls_test_options)
 target_include_directories(dmls_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dmls_engine_tests PRIVATE DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dmls_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine
@@ -43,12 +53,16 @@ add_executable(dmls_input_store_tests
   config/test_contact_keys.cpp
   campaign/test_campaign_store.cpp
 )
-target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
+target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_test_options)
 target_include_directories(dmls_input_store_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dmls_input_store_tests PRIVATE
   DMLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DMLS_EXECUTABLE="$<TARGET_FILE:dmls-study>")
 add_dependencies(dmls_input_store_tests dmls-study)
+# Like the study layer it tests: at -O0 in CI's sanitized build (CMakeLists.txt).
+if(DMLS_SANITIZE AND NOT DMLS_SANITIZE_ALL)
+  set_target_properties(dmls_input_store_tests PROPERTIES DMLS_SANITIZED_AT_O0 ON)
+endif()
 gtest_discover_tests(dmls_input_store_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS input-and-store
                      ${DMLS_TEST_ENVIRONMENT})
 
@@ -71,7 +85,7 @@ add_subdirectory(optimizer)
 add_subdirectory(design)
 add_subdirectory(campaign)
 add_subdirectory(calibration)
-target_link_libraries(dmls_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main hdf5::hdf5)
+target_link_libraries(dmls_tests PRIVATE dmls_study dmls_test_options hdf5::hdf5)
 target_include_directories(dmls_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The plot tests run gnuplot; the report tests also check the .vtp files with xmllint when found.
 find_program(DMLS_GNUPLOT_PROGRAM gnuplot)
@@ -97,7 +111,7 @@ gtest_discover_tests(dmls_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
 # references they are checked against (the ZBS correlation, the gas-gap quadrature).
 add_executable(dmls_validation_tests validation/test_validation_cases.cpp
   validation/test_zbs_correlation.cpp validation/test_gas_gap_reference.cpp)
-target_link_libraries(dmls_validation_tests PRIVATE dmls_study dmls_warnings GTest::gtest_main)
+target_link_libraries(dmls_validation_tests PRIVATE dmls_study dmls_test_options)
 # COST: without the timings of an earlier run (a fresh clone: CI) CTest starts the costliest
 # first, so that the longest cases (the reduced hopper takes 80 s) do not run alone at the end.
 gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation
@@ -106,7 +120,7 @@ gtest_discover_tests(dmls_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # The reports end to end: a tiny campaign, its report, plots and ParaView files (CTest label
 # `integration`).
 add_executable(dmls_report_tests reports/test_report_integration.cpp)
-target_link_libraries(dmls_report_tests PRIVATE dmls_reports dmls_warnings GTest::gtest_main)
+target_link_libraries(dmls_report_tests PRIVATE dmls_reports dmls_test_options)
 target_include_directories(dmls_report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dmls_report_tests PRIVATE
   DMLS_EXECUTABLE="$<TARGET_FILE:dmls-study>"
