@@ -1,7 +1,6 @@
 #include "campaign_files.hpp"
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
 
@@ -15,22 +14,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-CampaignIntent intent_of(const std::string& text, const fs::path& file) {
-  toml::table table;
-  try {
-    table = toml::parse(text, file.string());
-  } catch (const toml::parse_error& error) {
-    throw ReportError(fmt::format("{}: not TOML: {}", file.string(), error.description()));
+/// The intent the store recorded (manifest.json `intent`, resolved with the input's defaults).
+CampaignIntent intent_of(const nlohmann::json& manifest) {
+  if (!manifest.contains("intent")) {
+    throw ReportError(
+        "manifest.json records no intent (the objective and the report's parts): the store was "
+        "written by a dmls-study older than 2026-12-24; run the campaign again to renew it");
   }
+  const nlohmann::json& i = manifest.at("intent");
   CampaignIntent intent;
-  intent.description = table["campaign"]["description"].value_or(std::string());
-  if (auto objective = table["optimize"]["objective"].value<std::string>()) {
-    intent.objective = *objective;
-  }
-  intent.maximize = table["optimize"]["sense"].value_or(std::string("minimize")) == "maximize";
-  intent.html = table["report"]["html"].value_or(true);
-  intent.plots = table["report"]["plots"].value_or(true);
-  intent.paraview = table["report"]["paraview"].value_or(true);
+  intent.description = i.at("description");
+  if (!i.at("objective").is_null()) intent.objective = i.at("objective").get<std::string>();
+  intent.maximize = i.at("sense") == "maximize";
+  intent.html = i.at("html");
+  intent.plots = i.at("plots");
+  intent.paraview = i.at("paraview");
   return intent;
 }
 
@@ -114,12 +112,12 @@ CampaignFiles read_campaign_files(const fs::path& directory) {
     for (const auto& added : files.manifest.value("added", nlohmann::json::array())) {
       files.added_rounds.push_back(added.at("round"));
     }
+    files.intent = intent_of(files.manifest);
   } catch (const nlohmann::json::exception& malformed) {
     throw ReportError(
         fmt::format("{}: malformed manifest.json: {}", directory.string(), malformed.what()));
   }
   files.campaign_file = csv::read_text(directory / "campaign.toml");
-  files.intent = intent_of(files.campaign_file, directory / "campaign.toml");
   files.design = required_csv(directory / "design.csv");
   files.results = required_csv(directory / "results.csv");
   if (!files.results.has_column("kind")) {

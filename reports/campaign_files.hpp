@@ -22,14 +22,15 @@ struct CampaignFactor {
   bool log_scale = false;
 };
 
-/// The parts of the campaign file the report shows or acts on (defaults as in the input schema).
+/// The parts of the campaign file the report shows or acts on, as the store recorded them with
+/// the input's defaults resolved (manifest.json `intent`).
 struct CampaignIntent {
   std::string description;
   std::optional<std::string> objective;
-  bool maximize = false;
-  bool html = true;
-  bool plots = true;
-  bool paraview = true;
+  bool maximize{};
+  bool html{};
+  bool plots{};
+  bool paraview{};
 };
 
 struct CampaignFiles {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "campaign/plan/campaign_plan.hpp"
 #include "campaign/store/campaign_store.hpp"
@@ -17,6 +18,7 @@
 #include "campaign/plan/study_schema.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
+#include "csv/text_file.hpp"
 
 namespace {
 
@@ -154,6 +156,27 @@ TEST_F(Store, AnotherCampaignIsRefusedBeforeAnythingIsWritten) {
   // --restart empties it and starts anew.
   const CampaignStore restarted(directory(), dmls::campaign::make_plan(other), other, true);
   EXPECT_TRUE(restarted.records().empty());
+}
+
+TEST_F(Store, TheManifestRecordsTheIntentWithTheSchemasDefaults) {
+  // The reports read the objective and which parts to write from here, never from the file: what
+  // the file sets is recorded as set, what it leaves out as the schema's default.
+  std::string text = dmls::testing::tiny_campaign(2);
+  text += "\n[optimize]\nobjective = \"temperature_std\"\n\n[report]\nplots = false\n";
+  const dmls::config::Config config =
+      dmls::config::parse_input(text, "tiny.toml", dmls::campaign::study_schema());
+  const CampaignStore store(directory(), dmls::campaign::make_plan(config), config, false);
+  const auto intent =
+      nlohmann::json::parse(dmls::csv::read_text(directory() / "manifest.json")).at("intent");
+  EXPECT_EQ(intent.at("objective"), "temperature_std");
+  EXPECT_EQ(intent.at("plots"), false);
+  const auto fallback = [&](const char* key) {
+    return config.schema().find_key(key)->default_value;
+  };
+  EXPECT_EQ(intent.at("sense"), std::get<std::string>(*fallback("optimize.sense")));
+  EXPECT_EQ(intent.at("html"), std::get<bool>(*fallback("report.html")));
+  EXPECT_EQ(intent.at("paraview"), std::get<bool>(*fallback("report.paraview")));
+  EXPECT_EQ(intent.at("description"), "");
 }
 
 }  // namespace

@@ -10,12 +10,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "campaign/tiny_campaign.hpp"
 #include "csv/csv_reader.hpp"
+#include "csv/text_file.hpp"
+#include "reports/campaign_files.hpp"
 #include "reports/compare_report.hpp"
 #include "reports/input_differences.hpp"
 #include "reports/report_error.hpp"
@@ -183,7 +186,10 @@ void write_store(const fs::path& dir, const std::string& campaign,
     manifest_points +=
         fmt::format("{}[{},{}]", manifest_points.empty() ? "" : ",", p.power, p.hatch);
   }
-  std::ofstream(dir / "manifest.json") << R"({"campaign": "fake", "method": "lhs", "factors": [
+  std::ofstream(dir / "manifest.json") << R"({"campaign": "fake", "method": "lhs",
+ "intent": {"description": "", "objective": null, "sense": "minimize", "html": true,
+            "plots": true, "paraview": true},
+ "factors": [
   {"key": "laser.power", "unit": "W", "min": 100, "max": 300, "log": false},
   {"key": "laser.hatch", "unit": "m", "min": 6e-5, "max": 1.6e-4, "log": false}],
  "points": [)" << manifest_points << "]}\n";
@@ -316,6 +322,32 @@ TEST_F(CompareStores, DifferentDesignsShareNoPointsAndSaySo) {
   const auto* notice = std::get_if<ComparisonNotice>(&shared.blocks.front());
   ASSERT_NE(notice, nullptr);
   EXPECT_NE(notice->text.find("no point of A"), std::string::npos) << notice->text;
+}
+
+TEST_F(CompareStores, TheReportsFollowTheIntentTheStoreRecordedNotTheFile) {
+  // The manifest, written with the input's defaults resolved, is what the reports act on: a
+  // campaign file saying nothing of plots does not override a recorded `plots = false`.
+  const fs::path manifest = a() / "manifest.json";
+  auto json = nlohmann::json::parse(dmls::csv::read_text(manifest));
+  json["intent"]["plots"] = false;
+  json["intent"]["objective"] = "sintered_fraction";
+  json["intent"]["sense"] = "maximize";
+  std::ofstream(manifest) << json.dump();
+  const dmls::reports::CampaignFiles files = dmls::reports::read_campaign_files(a());
+  EXPECT_FALSE(files.intent.plots);
+  EXPECT_TRUE(files.intent.html);
+  EXPECT_EQ(files.intent.objective, "sintered_fraction");
+  EXPECT_TRUE(files.intent.maximize);
+  // A store from before the intent was recorded is refused with what to do.
+  json.erase("intent");
+  std::ofstream(manifest) << json.dump();
+  try {
+    dmls::reports::read_campaign_files(a());
+    FAIL() << "read a manifest without an intent";
+  } catch (const ReportError& refused) {
+    EXPECT_NE(std::string(refused.what()).find("run the campaign again"), std::string::npos)
+        << refused.what();
+  }
 }
 
 TEST_F(CompareStores, ADirectoryThatIsNeitherIsRefused) {

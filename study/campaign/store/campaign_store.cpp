@@ -86,8 +86,21 @@ json added_json(const Plan& plan) {
   return added;
 }
 
+/// What the reports show or act on, resolved with the schema's defaults, so that the reports
+/// read it here and never interpret the campaign file themselves.
+json intent_json(const config::Config& config) {
+  const std::optional<std::string> objective = config.optional_text("optimize.objective");
+  return {{"description", config.optional_text("campaign.description").value_or("")},
+          {"objective", objective ? json(*objective) : json(nullptr)},
+          {"sense", config.text("optimize.sense")},
+          {"html", config.flag("report.html")},
+          {"plots", config.flag("report.plots")},
+          {"paraview", config.flag("report.paraview")}};
+}
+
 json manifest(const Plan& plan, const config::Config& config) {
   return {{"campaign", plan.name},
+          {"intent", intent_json(config)},
           {"inputs", inputs_fingerprint(config)},
           {"method", plan.method},
           {"factors", factors_json(plan)},
