@@ -48,6 +48,7 @@ add_library(dmls_study STATIC
   config/units.cpp
   config/value.cpp
   simulation/bed_statistics.cpp
+  simulation/bed_structure.cpp
   simulation/mechanics_progress.cpp
   simulation/process_config.cpp
   simulation/plausibility.cpp

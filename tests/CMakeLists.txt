@@ -51,6 +51,7 @@ add_executable(dmls_input_store_tests
   config/test_plausibility.cpp
   config/test_wall_keys.cpp
   config/test_contact_keys.cpp
+  config/test_powder_seed.cpp
   campaign/test_campaign_store.cpp
 )
 target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_test_options)
@@ -80,6 +81,7 @@ add_executable(dmls_tests
   reports/test_compare_report.cpp
   cli/test_command_line.cpp
   simulation/test_mechanics_progress.cpp
+  simulation/test_bed_structure.cpp
 )
 add_subdirectory(optimizer)
 add_subdirectory(design)

@@ -272,6 +272,17 @@ class Rules {
     }
   }
 
+  /// A campaign pours its beds with campaign.seed (replicate r with a seed drawn from it):
+  /// a powder.seed in its file would be silently ignored.
+  void campaign_seed() {
+    const Setting* seed = config_.find("powder.seed");
+    if (seed != nullptr && seed->origin == Origin::file) {
+      fail("powder.seed", "",
+           "a campaign's beds take their seeds from campaign.seed (each replicate its own); set "
+           "that instead");
+    }
+  }
+
   void design() {
     // The store is out/<campaign.name>: a name must stay one folder below the output root.
     if (const auto name = config_.optional_text("campaign.name")) {
@@ -619,6 +630,7 @@ class Rules {
     contact_model();
     if (config_.is_calibration()) calibration();
     if (config_.is_campaign()) {
+      campaign_seed();
       design();
       optimize();
       thresholds();

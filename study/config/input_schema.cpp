@@ -234,6 +234,12 @@ std::vector<KeySpec> powder_keys() {
           .fraction()
           .optional()
           .doc("mass fraction of each size class (sums to 1); required by `table`"),
+      key("powder.seed")
+          .integer()
+          .non_negative()
+          .fallback(std::int64_t{1})
+          .doc("seed of the pour of a single simulation (`dmls-study simulate`): another seed, "
+               "another bed of the same powder; a campaign's beds take theirs from campaign.seed"),
       key("powder.file")
           .path()
           .optional()

@@ -314,8 +314,8 @@ ProcessSetup process_setup(const Config& c) {
   spec.mesh_walls = mesh_walls(c, spec);
   spec.layers = static_cast<int>(c.integer("bed.layers"));
   spec.gravity = c.real("bed.gravity");
-  if (c.has_value("campaign.seed"))
-    spec.seed = static_cast<std::uint64_t>(c.integer("campaign.seed"));
+  spec.seed = static_cast<std::uint64_t>(
+      c.integer(c.has_value("campaign.seed") ? "campaign.seed" : "powder.seed"));
   thermal(c, spec);
   if (auto t = c.optional_real("output.timeseries_interval")) spec.sample_interval = *t;
   if (auto t = c.optional_real("output.snapshot_interval")) spec.snapshot_interval = *t;

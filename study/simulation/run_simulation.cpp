@@ -40,6 +40,9 @@ class Observer : public SimulationOutput {
   void stage_finished(const engine::ProcessState& s, const engine::StageReport& r) override {
     SimulationOutput::stage_finished(s, r);
     if (r.type == "laser") after_laser = laser_end(s);
+    if (r.type == "recoat" && r.layer == 1) {
+      after_recoat = bed_structure(s.particles, spec_.bed, spec_.bed.layer_thickness);
+    }
     const TemperatureStatistics bed = temperature_statistics(s.particles);
     progress_(
         fmt::format("layer {} {:<7} t = {:.4g} s  {} steps of {:.3g} s  {} particles{}  {}"
@@ -55,6 +58,7 @@ class Observer : public SimulationOutput {
   }
 
   std::optional<LaserEnd> after_laser;
+  std::optional<BedStructure> after_recoat;
 
  private:
   LaserEnd laser_end(const engine::ProcessState& s) const {
@@ -118,6 +122,7 @@ SimulationResult run_simulation(const config::Config& config,
   result.warnings = implausible;
   for (const std::string& note : observer.notes()) result.warnings.push_back(note);
   result.after_laser = observer.after_laser;
+  result.after_recoat = observer.after_recoat;
   if (setup.time_step.verdict != engine::TimeStepCheck::Verdict::fine) {
     result.warnings.push_back(setup.time_step.message);
   }
@@ -227,6 +232,18 @@ void write_summary(const std::filesystem::path& file, const SimulationResult& r,
                         {"scanned_region", statistics_json(r.after_laser->scanned)},
                         {"scanned_surface", statistics_json(r.after_laser->surface)},
                         {"hatch_modulation", r.after_laser->hatch_modulation}};
+  }
+  if (r.after_recoat) {
+    const BedStructure& b = *r.after_recoat;
+    j["bed_after_recoat"] = {{"particles", b.particles},
+                             {"solid_fraction", b.solid_fraction},
+                             {"coordination_number", b.coordination_number},
+                             {"surface_roughness", b.surface_roughness},
+                             {"mean_surface_height", b.mean_surface_height},
+                             {"mean_diameter", b.mean_diameter},
+                             {"d10", b.d10},
+                             {"d50", b.d50},
+                             {"d90", b.d90}};
   }
   for (const engine::StageSpec& stage : r.spec.stages) {
     if (const auto* laser = std::get_if<engine::LaserSpec>(&stage)) {

@@ -16,6 +16,7 @@
 #include "config/config.hpp"
 #include "engine/particles.hpp"
 #include "engine/process/process_run.hpp"
+#include "simulation/bed_structure.hpp"
 #include "simulation/process_config.hpp"
 #include "simulation/simulation_output.hpp"
 
@@ -47,6 +48,8 @@ struct SimulationResult {
   std::vector<std::string> warnings;
   /// The scanned region at the end of the last laser stage (empty without one).
   std::optional<LaserEnd> after_laser;
+  /// The bed's structure when layer 1's recoat has finished (none without a recoat).
+  std::optional<BedStructure> after_recoat;
 };
 
 using ProgressLine = std::function<void(const std::string&)>;
