@@ -5,6 +5,7 @@
 # faster way of making beds must stay within (docs/performance.md, "Beds at the engine's rate").
 #
 #   bash bench/bed_replicates.sh [N=5] [input=bench/reference_bed.toml] [dmls-study=build/study/dmls-study]
+#   bash bench/bed_replicates.sh 5 bench/reference_bed_normal.toml   # a spread of sizes
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds=${1:-5}
@@ -13,7 +14,11 @@ program=${3:-build/study/dmls-study}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for seed in $(seq 1 "$seeds"); do
-  { cat "$input"; printf '\n[powder]\nseed = %d\n' "$seed"; } > "$work/seed$seed.toml"
+  if grep -q '^\[powder\]' "$input"; then
+    sed "s/^\[powder\]\$/[powder]\nseed = $seed/" "$input" > "$work/seed$seed.toml"
+  else
+    { cat "$input"; printf '\n[powder]\nseed = %d\n' "$seed"; } > "$work/seed$seed.toml"
+  fi
   "$program" --quiet simulate "$work/seed$seed.toml" -o "$work/out$seed" > /dev/null
 done
 python3 - "$work" "$seeds" <<'PY'
