@@ -17,8 +17,6 @@ namespace {
 /// Random sequential addition reaches this solid fraction quickly; the pour region is sized
 /// for it, so the powder falls about twice the layer's height.
 constexpr double kPourSolidFraction = 0.25;
-/// A random loose packing: what the poured powder settles to, for sizing the pour.
-constexpr double kSettledSolidFraction = 0.6;
 /// Initial downward speed of the poured powder: shortens the fall without hard impacts.
 constexpr double kPourSpeed = 0.05;
 /// Steps between checks of the settling criterion.
@@ -83,8 +81,7 @@ std::string ProcessRun::conduction_note(const DemSystem& system) const {
 void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
   const BedSpec& bed = spec_.bed;
   const double base = highest_top(particles_);
-  const double volume = s.excess * kSettledSolidFraction * bed.length * bed.width *
-                        std::max(layer_top() - base, bed.layer_thickness);
+  const double volume = poured_solid_volume(bed, s, layer_top() - base);
   // Centres keep a diameter's distance from the region's faces: size it on what they can reach.
   const double d = std::min(max_diameter(), 0.25 * std::min(bed.length, bed.width));
   const double height = volume / (kPourSolidFraction * (bed.length - d) * (bed.width - d)) + d;

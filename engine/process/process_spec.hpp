@@ -5,6 +5,7 @@
 // cycle, repeated `layers` times, each layer on top of the last. The study layer builds it from
 // an input file; tests and validation cases build it directly.
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -51,10 +52,21 @@ struct PowderSpec {
 struct DepositSpec {
   double settle_speed = std::numeric_limits<double>::quiet_NaN();  ///< m/s
   double max_duration = std::numeric_limits<double>::quiet_NaN();  ///< s
-  /// Poured solid volume over the layer's volume times a random packing fraction of 0.6: what
-  /// the blade has to spare. 1.3 leaves a full layer after the sweep.
+  /// Poured solid volume over the layer's volume times a random packing fraction
+  /// (kSettledSolidFraction): what the blade has to spare. 1.3 leaves a full layer after the
+  /// sweep.
   double excess = 1.3;
 };
+
+/// A random loose packing: what poured powder settles to, for sizing a pour.
+constexpr double kSettledSolidFraction = 0.6;
+
+/// The solid volume `deposit` pours onto a bed whose surface lies `depth` below the layer's top
+/// (at least one layer's thickness is filled): the excess times a settled layer of that depth.
+inline double poured_solid_volume(const BedSpec& bed, const DepositSpec& deposit, double depth) {
+  return deposit.excess * kSettledSolidFraction * bed.length * bed.width *
+         std::max(depth, bed.layer_thickness);
+}
 
 /// A blade whose lower edge is at the layer height sweeps the bed along +x and pushes what lies
 /// above it over the far wall; then the bed settles (same criterion as deposit).

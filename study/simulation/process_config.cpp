@@ -281,7 +281,16 @@ std::size_t first_thermal_stage(const engine::ProcessSpec& spec) {
 }
 
 double poured_particles(const engine::ProcessSpec& spec) {
-  return 1.3 * 0.6 * spec.bed.length * spec.bed.width * spec.bed.layer_thickness /
+  // The first layer's pour onto the plate (a stage list without a deposit pours nothing itself
+  // but is sized as if it did: the plausibility limits apply to a bed of that size).
+  engine::DepositSpec deposit;
+  for (const engine::StageSpec& stage : spec.stages) {
+    if (const auto* d = std::get_if<engine::DepositSpec>(&stage)) {
+      deposit = *d;
+      break;
+    }
+  }
+  return engine::poured_solid_volume(spec.bed, deposit, spec.bed.layer_thickness) /
          spec.powder.sizes.mean_volume();
 }
 

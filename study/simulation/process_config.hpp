@@ -37,9 +37,9 @@ ProcessSetup process_setup(const config::Config& config);
 /// 30 um powder (10 million) took 4.7 GB within a minute and then exhausted the memory.
 inline constexpr double kMaximumParticles = 5e6;
 
-/// About how many particles the deposit of one layer pours: 1.3 times the layer's volume
-/// (bed.length x bed.width x bed.layer_thickness) at a solid fraction of 0.6, over the powder's
-/// mean particle volume (the reference bed: 17,870 against 17,877 poured).
+/// About how many particles the deposit of one layer pours: its solid volume onto the plate
+/// (engine::poured_solid_volume, the one rule the deposit itself follows) over the powder's mean
+/// particle volume (the reference bed: 17,870 against 17,877 poured).
 double poured_particles(const engine::ProcessSpec& spec);
 
 /// The first stage index of a layer that is neither deposit nor recoat.

@@ -149,18 +149,6 @@ ProcessState state_of(pid_t pid) {
   return result;
 }
 
-/// The pid of a process whose grandparent is `ancestor`: a job process of a worker rank.
-pid_t job_process_of(pid_t ancestor) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = std::stoi(name);
-    const pid_t parent = state_of(pid).parent;
-    if (parent > 0 && state_of(parent).parent == ancestor) return pid;
-  }
-  return -1;
-}
-
 /// The value of `variable` in the environment of process `pid`, empty when it has none.
 std::string environment_of(pid_t pid, const std::string& variable) {
   std::ifstream environ("/proc/" + std::to_string(pid) + "/environ");
@@ -168,6 +156,23 @@ std::string environment_of(pid_t pid, const std::string& variable) {
     if (entry.rfind(variable + "=", 0) == 0) return entry.substr(variable.size() + 1);
   }
   return "";
+}
+
+/// The pid of a live job process of a worker rank of `launcher` (mpirun): a child, not a
+/// zombie, of a child of it whose rank is not 0. Rank 0 runs no jobs; whatever it starts (or a
+/// job that has just finished) would die or be gone without a job to re-queue.
+pid_t job_process_of(pid_t launcher) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = std::stoi(name);
+    const ProcessState job = state_of(pid);
+    if (job.parent <= 0 || job.state == 0 || job.state == 'Z') continue;
+    if (state_of(job.parent).parent != launcher) continue;
+    const std::string rank = environment_of(job.parent, "OMPI_COMM_WORLD_RANK");
+    if (!rank.empty() && rank != "0") return pid;
+  }
+  return -1;
 }
 
 /// Starts `command` in a process group of its own; returns its pid.
@@ -301,10 +306,15 @@ TEST_F(CampaignScaling, AKilledJobProcessIsRunAgainAndTheCampaignFinishes) {
   const pid_t launcher = launch(mpirun(3) + DMLS_EXECUTABLE + " --threads 1 " + file.string() +
                                 " -o " + store.string() + " 2>" + (folder_ / "err.txt").string());
   ASSERT_GT(launcher, 0);
-  // Kill the first job process to appear (a bed or a point, on either worker) once.
-  const pid_t victim = first_job_process(launcher);
-  ASSERT_GT(victim, 0) << "no job process appeared";
-  kill(victim, SIGKILL);
+  // Kill the first job process to appear (a bed or a point, on either worker) once; one that
+  // ends between being found and the signal (kill fails) makes way for the next.
+  pid_t victim = -1;
+  for (int tries = 0; tries < 100 && victim < 0; ++tries) {
+    victim = first_job_process(launcher);
+    ASSERT_GT(victim, 0) << "no job process appeared";
+    if (kill(victim, SIGKILL) != 0) victim = -1;
+  }
+  ASSERT_GT(victim, 0) << "no job process lived long enough to be killed";
   int status = 0;
   waitpid(launcher, &status, 0);
   const std::string err = dmls::testing::slurp(folder_ / "err.txt");
