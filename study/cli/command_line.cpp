@@ -225,11 +225,13 @@ void log_to_file(const std::filesystem::path& directory) {
       std::make_shared<spdlog::sinks::basic_file_sink_mt>((directory / "campaign.log").string());
   file->set_pattern("[%Y-%m-%d %H:%M:%S] %l: %v");
   file->set_level(spdlog::level::debug);
+  // The terminal keeps the level --quiet or --log-level chose (info unless told), the file
+  // takes everything from debug up.
+  const spdlog::level::level_enum terminal = spdlog::default_logger()->level();
   spdlog::default_logger()->sinks().push_back(file);
-  spdlog::default_logger()->set_level(
-      std::min(spdlog::default_logger()->level(), spdlog::level::debug));
+  spdlog::default_logger()->set_level(std::min(terminal, spdlog::level::debug));
   for (auto& sink : spdlog::default_logger()->sinks()) {
-    if (sink != file) sink->set_level(spdlog::level::info);
+    if (sink != file) sink->set_level(terminal);
   }
 }
 

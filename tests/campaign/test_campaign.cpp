@@ -345,6 +345,15 @@ TEST_F(Campaign, TooFewScanLinesAreAWarningAtTheHatchFactorsLine) {
   EXPECT_EQ(quiet.out.find("fewer than"), std::string::npos) << quiet.out;
 }
 
+TEST_F(Campaign, QuietPrintsOnlyWarningsAndTheLogKeepsEverything) {
+  const dmls::testing::Outcome quiet = run("--quiet " + write(tiny_campaign(2)).string());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("info:"), std::string::npos) << quiet.err;
+  const std::string log = dmls::testing::slurp(out() / "campaign.log");
+  EXPECT_NE(log.find("info: campaign 'tiny'"), std::string::npos) << log;
+  EXPECT_NE(log.find("debug:"), std::string::npos) << log;
+}
+
 TEST_F(Campaign, DesignSizeAndStoreNameAreBoundedAtTheirLines) {
   const auto refused = [&](const std::string& text, const std::string& expected) {
     const dmls::testing::Outcome result = run(write(text).string());
