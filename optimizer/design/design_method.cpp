@@ -1,6 +1,9 @@
 #include "design/design_method.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <stdexcept>
 
 #include "design/full_factorial.hpp"
 #include "design/latin_hypercube.hpp"
@@ -51,6 +54,14 @@ class FactorialMethod final : public DesignMethod {
   std::string_view name() const override { return "factorial"; }
   std::string_view size_option() const override { return "levels"; }
   Design points(int, int k, std::uint64_t, const DesignOptions& options) const override {
+    double count = 1.0;
+    for (int factor = 0; factor < k; ++factor) count *= options.levels;
+    if (count > static_cast<double>(options.max_points)) {
+      throw std::invalid_argument(
+          fmt::format("{} levels of {} factors make {:.3g} points, more than the {} a design may "
+                      "hold",
+                      options.levels, k, count, options.max_points));
+    }
     return {full_factorial(options.levels, k), std::nullopt};
   }
   std::optional<Eigen::MatrixXd> extension(int, int, int, std::uint64_t,

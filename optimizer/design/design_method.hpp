@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "design/full_factorial.hpp"
 #include "design/maximin_latin_hypercube.hpp"
 
 namespace dmls::design {
@@ -23,6 +24,9 @@ namespace dmls::design {
 struct DesignOptions {
   int levels = 3;       ///< factorial: levels per factor (levels^k points; n is not used)
   bool maximin = true;  ///< lhs: push the hypercube's points apart (false: a random one)
+  /// The most points the caller takes: a method whose size is not n itself (factorial) refuses
+  /// more, naming its size option.
+  long long max_points = kMaxFactorialPoints;
 };
 
 /// The points of a design, one per row in [0, 1]^k, and how space-filling they are when the

@@ -297,15 +297,6 @@ class Rules {
                          *name));
       }
     }
-    const double levels = static_cast<double>(config_.integer("design.levels"));
-    const double factors = static_cast<double>(config_.entries("design.factor"));
-    if (config_.text("design.method") == "factorial" &&
-        std::pow(levels, factors) > kMaximumDesignPoints) {
-      fail("design.levels", "",
-           fmt::format("{} levels of {} factors make {:.3g} points, more than the {} a design may "
-                       "hold",
-                       levels, factors, std::pow(levels, factors), kMaximumDesignPoints));
-    }
     std::set<std::string> names;
     for (std::size_t i = 1; i <= config_.entries("design.factor"); ++i) {
       const std::string key = entry_key("design.factor", i, "key");
@@ -319,9 +310,6 @@ class Rules {
       if (log_scale && config_.has_value(min) && config_.real(min) <= 0) {
         fail(min, "", "a log-scale factor needs a positive lower bound");
       }
-    }
-    if (config_.text("design.method") == "list" && !config_.has_value("design.points")) {
-      fail("design.method", "", "'list' needs design.points (a CSV file of points)");
     }
   }
 

@@ -373,6 +373,10 @@ TEST_F(Campaign, DesignSizeAndStoreNameAreBoundedAtTheirLines) {
   std::string factorial = tiny_campaign(4);
   factorial.replace(factorial.find("method = \"lhs\""), 14, "method = \"factorial\"\nlevels = 400");
   refused(factorial, "error: design.levels: 400 levels of 2 factors make 1.6e+05 points");
+  // The design methods judge their own sizes (design::DesignMethod); a listed design its file.
+  std::string listed = tiny_campaign(4);
+  listed.replace(listed.find("method = \"lhs\""), 14, "method = \"list\"");
+  refused(listed, "error: design.method: 'list' needs design.points (a CSV file of points)");
   // A point whose run would be refused (here: its snapshots would fill a disk) refuses the
   // campaign before its store exists, at the key's line, naming the point.
   const std::string flooding = tiny_campaign(4) + "\n[output]\nsnapshot_interval = \"1e-12 s\"\n";

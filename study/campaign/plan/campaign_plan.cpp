@@ -122,7 +122,8 @@ DesignRequest design_request(const Config& c) {
       design::find_design_method(c.text("design.method")),
       static_cast<int>(c.integer("design.samples")),
       static_cast<std::uint64_t>(c.integer("campaign.seed")),
-      {static_cast<int>(c.integer("design.levels")), c.text("design.space_filling") == "maximin"}};
+      {static_cast<int>(c.integer("design.levels")), c.text("design.space_filling") == "maximin",
+       static_cast<long long>(config::kMaximumDesignPoints)}};
 }
 
 Plan make_plan(const Config& c) {
@@ -137,6 +138,10 @@ Plan make_plan(const Config& c) {
     plan.values = factor_values(plan.factors, unit.points);
     plan.space_filling = unit.space_filling;
   } else {  // listed points, in factor units: no method draws them
+    if (!c.has_value("design.points")) {
+      reject_at(c, "design.method",
+                fmt::format("'{}' needs design.points (a CSV file of points)", plan.method));
+    }
     plan.values = read_points(c, plan.factors);
     round_integer_factors(plan.factors, plan.values);
   }
