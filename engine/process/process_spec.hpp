@@ -12,11 +12,11 @@
 #include <variant>
 #include <vector>
 
+#include "engine/contact/contact_models.hpp"
 #include "engine/insertion/size_distribution.hpp"
 #include "engine/laser/rosenthal.hpp"
 #include "engine/laser/scan_path.hpp"
 #include "engine/material.hpp"
-#include "engine/contact/contact_models.hpp"
 #include "engine/thermal/conductance.hpp"
 #include "engine/thermal/thermal_solver.hpp"
 #include "engine/walls/triangle_mesh.hpp"

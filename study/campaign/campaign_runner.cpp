@@ -15,13 +15,13 @@
 #include <set>
 
 #include "campaign/analyse/campaign_analysis.hpp"
+#include "campaign/analyse/response_models.hpp"
 #include "campaign/execute/campaign_cost.hpp"
 #include "campaign/execute/campaign_jobs.hpp"
-#include "campaign/plan/design_checks.hpp"
 #include "campaign/execute/interruption.hpp"
-#include "campaign/plan/replicates.hpp"
-#include "campaign/analyse/response_models.hpp"
 #include "campaign/execute/thread_sharing.hpp"
+#include "campaign/plan/design_checks.hpp"
+#include "campaign/plan/replicates.hpp"
 #include "engine/dem_system.hpp"
 #include "simulation/run_simulation.hpp"
 

@@ -14,10 +14,10 @@
 #include <optional>
 #include <string>
 
-#include "campaign/plan/campaign_plan.hpp"
-#include "campaign/store/campaign_store.hpp"
 #include "campaign/execute/point_executor.hpp"
 #include "campaign/execute/point_slice.hpp"
+#include "campaign/plan/campaign_plan.hpp"
+#include "campaign/store/campaign_store.hpp"
 #include "config/config.hpp"
 
 namespace dmls::campaign {

@@ -901,10 +901,9 @@ std::vector<KeySpec> campaign_keys(const Vocabulary& vocabulary) {
 
 std::vector<KeySpec> all_keys(const Vocabulary& vocabulary) {
   std::vector<KeySpec> keys;
-  for (auto part :
-       {material_keys(), powder_keys(), bed_keys(), laser_keys(), contact_keys(), thermal_keys(),
-        atmosphere_keys(), time_and_output_keys(), stage_keys(), wall_keys(),
-        campaign_keys(vocabulary)}) {
+  for (auto part : {material_keys(), powder_keys(), bed_keys(), laser_keys(), contact_keys(),
+                    thermal_keys(), atmosphere_keys(), time_and_output_keys(), stage_keys(),
+                    wall_keys(), campaign_keys(vocabulary)}) {
     keys.insert(keys.end(), part.begin(), part.end());
   }
   return keys;

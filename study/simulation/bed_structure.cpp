@@ -107,7 +107,8 @@ BedStructure bed_structure(const engine::Particles& p, const engine::BedSpec& be
   for (const double h : heights) sum += h;
   s.mean_surface_height = sum / static_cast<double>(heights.size());
   double squares = 0.0;
-  for (const double h : heights) squares += (h - s.mean_surface_height) * (h - s.mean_surface_height);
+  for (const double h : heights)
+    squares += (h - s.mean_surface_height) * (h - s.mean_surface_height);
   s.surface_roughness = std::sqrt(squares / static_cast<double>(heights.size()));
   return s;
 }

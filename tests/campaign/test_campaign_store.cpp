@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/plan/campaign_plan.hpp"
-#include "campaign/store/campaign_store.hpp"
 #include "campaign/plan/responses.hpp"
 #include "campaign/plan/study_schema.hpp"
+#include "campaign/store/campaign_store.hpp"
 #include "campaign/tiny_campaign.hpp"
 #include "config/loader.hpp"
 #include "csv/text_file.hpp"

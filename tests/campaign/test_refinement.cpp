@@ -1,5 +1,5 @@
-// Tests of the points refinement must avoid (study/campaign/analyse/refinement.hpp): every finished point
-// without a value of the objective, whatever its kind, and no other.
+// Tests of the points refinement must avoid (study/campaign/analyse/refinement.hpp): every finished
+// point without a value of the objective, whatever its kind, and no other.
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,9 @@
 #include <fstream>
 #include <set>
 
-#include "campaign/store/point_means.hpp"
 #include "campaign/plan/replicates.hpp"
 #include "campaign/plan/study_schema.hpp"
+#include "campaign/store/point_means.hpp"
 #include "config/loader.hpp"
 
 namespace {

@@ -1,7 +1,7 @@
-// Tests of the response table (study/campaign/plan/responses.hpp) and of the input's names that come
-// from the tables above config/ (study/campaign/plan/study_schema.hpp): every response computes on a
-// small finished simulation, and the schema offers exactly the responses, design methods and
-// surrogate models that exist.
+// Tests of the response table (study/campaign/plan/responses.hpp) and of the input's names that
+// come from the tables above config/ (study/campaign/plan/study_schema.hpp): every response
+// computes on a small finished simulation, and the schema offers exactly the responses, design
+// methods and surrogate models that exist.
 
 #include <gtest/gtest.h>
 

@@ -17,13 +17,14 @@ namespace {
 using testing::parse;
 using testing::problems_of;
 
-std::uint64_t seed_of(const Config& c) { return simulation::process_setup(c).spec.seed; }
+std::uint64_t seed_of(const Config& c) {
+  return simulation::process_setup(c).spec.seed;
+}
 
 TEST(PowderSeed, ASimulationPoursWithItsSeedAndTheDefaultIsTheSchemas) {
   const std::string run = dmls::testing::tiny_simulation();
-  EXPECT_EQ(seed_of(parse(run)),
-            static_cast<std::uint64_t>(std::get<std::int64_t>(
-                *parse(run).schema().find_key("powder.seed")->default_value)));
+  EXPECT_EQ(seed_of(parse(run)), static_cast<std::uint64_t>(std::get<std::int64_t>(
+                                     *parse(run).schema().find_key("powder.seed")->default_value)));
   std::string seeded = run;
   seeded.insert(seeded.find("[powder]") + 9, "seed = 7\n");
   EXPECT_EQ(seed_of(parse(seeded)), 7u);

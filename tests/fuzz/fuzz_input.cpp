@@ -32,10 +32,10 @@
 #include <vector>
 
 #include "campaign/analyse/analysis_settings.hpp"
+#include "campaign/analyse/response_models.hpp"
 #include "campaign/plan/campaign_plan.hpp"
 #include "campaign/plan/design_checks.hpp"
 #include "campaign/plan/replicates.hpp"
-#include "campaign/analyse/response_models.hpp"
 #include "campaign/plan/study_schema.hpp"
 #include "config/diagnostic.hpp"
 #include "config/listing.hpp"

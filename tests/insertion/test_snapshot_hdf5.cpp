@@ -114,11 +114,19 @@ std::string unit_of(hid_t file, const std::string& dataset) {
 TEST(SnapshotHdf5, DatasetsCarryTheirUnitsAndShapes) {
   const TempFolder folder;
   SnapshotWriter(folder / "run.h5").write(busy_bed(12), 0.0, 0, "settle");
-  const std::map<std::string, std::string> expected = {
-      {"position", "m"}, {"velocity", "m/s"},   {"angular_velocity", "rad/s"}, {"radius", "m"},
-      {"mass", "kg"},    {"inertia", "kg m^2"}, {"temperature", "K"},          {"heat_flow", "W"},
-      {"id", "1"},       {"material", "1"},     {"peak_temperature", "K"},
-      {"time_sintering", "s"}, {"thermal_state", "1"}};
+  const std::map<std::string, std::string> expected = {{"position", "m"},
+                                                       {"velocity", "m/s"},
+                                                       {"angular_velocity", "rad/s"},
+                                                       {"radius", "m"},
+                                                       {"mass", "kg"},
+                                                       {"inertia", "kg m^2"},
+                                                       {"temperature", "K"},
+                                                       {"heat_flow", "W"},
+                                                       {"id", "1"},
+                                                       {"material", "1"},
+                                                       {"peak_temperature", "K"},
+                                                       {"time_sintering", "s"},
+                                                       {"thermal_state", "1"}};
   const hid_t file = H5Fopen((folder / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   for (const auto& [name, unit] : expected) EXPECT_EQ(unit_of(file, name), unit) << name;

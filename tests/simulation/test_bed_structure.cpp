@@ -68,7 +68,8 @@ TEST(BedStructure, AlternateColumnsRaisedByHMakeARoughnessOfHalfH) {
 
 TEST(BedStructure, PercentilesAreTheSmallestDiametersThatShareDoesNotExceed) {
   Particles p;
-  for (int d = 10; d >= 1; --d) p.add({.position = {25.0, 25.0, 0.5 * d}, .radius = 0.5 * d, .density = 1.0});
+  for (int d = 10; d >= 1; --d)
+    p.add({.position = {25.0, 25.0, 0.5 * d}, .radius = 0.5 * d, .density = 1.0});
   BedSpec bed;
   bed.length = 50.0;
   bed.width = 50.0;

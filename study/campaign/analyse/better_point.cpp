@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "campaign/store/point_means.hpp"
 #include "campaign/plan/responses.hpp"
+#include "campaign/store/point_means.hpp"
 
 namespace dmls::campaign {
 

@@ -12,9 +12,9 @@
 #include <optional>
 
 #include "campaign/analyse/analysis_settings.hpp"
+#include "campaign/analyse/response_models.hpp"
 #include "campaign/plan/campaign_plan.hpp"
 #include "campaign/store/campaign_store.hpp"
-#include "campaign/analyse/response_models.hpp"
 
 namespace dmls::campaign {
 

@@ -11,8 +11,8 @@
 
 #include "campaign/analyse/analysis_settings.hpp"
 #include "campaign/analyse/campaign_optimum.hpp"
-#include "campaign/plan/campaign_plan.hpp"
 #include "campaign/analyse/response_models.hpp"
+#include "campaign/plan/campaign_plan.hpp"
 #include "csv/csv_table.hpp"
 
 namespace dmls::campaign {

@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "campaign/analyse/better_point.hpp"
-#include "campaign/store/point_means.hpp"
 #include "campaign/plan/replicates.hpp"
 #include "campaign/plan/responses.hpp"
+#include "campaign/store/point_means.hpp"
 
 namespace dmls::campaign {
 

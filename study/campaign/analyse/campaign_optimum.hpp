@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "campaign/analyse/analysis_settings.hpp"
+#include "campaign/analyse/response_models.hpp"
 #include "campaign/plan/campaign_plan.hpp"
 #include "campaign/store/campaign_store.hpp"
-#include "campaign/analyse/response_models.hpp"
 #include "optimizer/optimise.hpp"
 
 namespace dmls::campaign {

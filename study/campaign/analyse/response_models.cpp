@@ -8,8 +8,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "campaign/store/point_means.hpp"
 #include "campaign/plan/responses.hpp"
+#include "campaign/store/point_means.hpp"
 #include "optimizer/polynomial_basis.hpp"
 
 namespace dmls::campaign {

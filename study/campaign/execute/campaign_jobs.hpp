@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "campaign/execute/point_executor.hpp"
 #include "campaign/plan/campaign_plan.hpp"
 #include "campaign/store/campaign_store.hpp"
-#include "campaign/execute/point_executor.hpp"
 #include "config/config.hpp"
 #include "simulation/run_simulation.hpp"
 

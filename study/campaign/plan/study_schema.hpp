@@ -1,9 +1,9 @@
 #pragma once
 // The schema of dmls-study's input files, with the names that belong to the layers above
-// config/: the responses (campaign/plan/responses.hpp), the design methods (design/design_method.hpp
-// and the listed design) and the surrogate models (optimizer/model_selection.hpp). Each list is
-// kept once, by the code that implements its entries, and the schema offers exactly those names;
-// campaign/ is the lowest layer that sees all three.
+// config/: the responses (campaign/plan/responses.hpp), the design methods
+// (design/design_method.hpp and the listed design) and the surrogate models
+// (optimizer/model_selection.hpp). Each list is kept once, by the code that implements its entries,
+// and the schema offers exactly those names; campaign/ is the lowest layer that sees all three.
 
 #include <string>
 #include <vector>

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "campaign/store/analysis_hdf5.hpp"
-#include "campaign/store/point_means.hpp"
 #include "campaign/plan/replicates.hpp"
 #include "campaign/plan/response_selection.hpp"
 #include "campaign/plan/responses.hpp"
+#include "campaign/store/analysis_hdf5.hpp"
+#include "campaign/store/point_means.hpp"
 #include "csv/csv_table.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "reports/analysis_files.hpp"

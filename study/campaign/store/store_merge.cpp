@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "campaign/store/campaign_store.hpp"
 #include "campaign/plan/study_schema.hpp"
+#include "campaign/store/campaign_store.hpp"
 #include "config/loader.hpp"
 
 namespace dmls::campaign {
