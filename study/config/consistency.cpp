@@ -272,14 +272,17 @@ class Rules {
     }
   }
 
-  /// A campaign pours its beds with campaign.seed (replicate r with a seed drawn from it):
-  /// a powder.seed in its file would be silently ignored.
-  void campaign_seed() {
+  /// A campaign pours its beds with campaign.seed (replicate r with a seed drawn from it), a
+  /// calibration with calibration.seed: a powder.seed in their files would be ignored.
+  void seeded_beds() {
     const Setting* seed = config_.find("powder.seed");
     if (seed != nullptr && seed->origin == Origin::file) {
+      const bool campaign = config_.is_campaign();
       fail("powder.seed", "",
-           "a campaign's beds take their seeds from campaign.seed (each replicate its own); set "
-           "that instead");
+           fmt::format("a {}'s beds take their seeds from {}.seed (each replicate its own); set "
+                       "that instead",
+                       campaign ? "campaign" : "calibration",
+                       campaign ? "campaign" : "calibration"));
     }
   }
 
@@ -617,8 +620,8 @@ class Rules {
     heat_paths();
     contact_model();
     if (config_.is_calibration()) calibration();
+    if (config_.is_campaign() || config_.is_calibration()) seeded_beds();
     if (config_.is_campaign()) {
-      campaign_seed();
       design();
       optimize();
       thresholds();

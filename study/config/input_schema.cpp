@@ -239,7 +239,8 @@ std::vector<KeySpec> powder_keys() {
           .non_negative()
           .fallback(std::int64_t{1})
           .doc("seed of the pour of a single simulation (`dmls-study simulate`): another seed, "
-               "another bed of the same powder; a campaign's beds take theirs from campaign.seed"),
+               "another bed of the same powder; a campaign's or a calibration's beds take theirs "
+               "from campaign.seed or calibration.seed"),
       key("powder.file")
           .path()
           .optional()

@@ -44,5 +44,18 @@ TEST(PowderSeed, ACampaignRefusesItAtItsLine) {
   EXPECT_NE(refused[0].message.find("campaign.seed"), std::string::npos) << refused[0].message;
 }
 
+TEST(PowderSeed, ACalibrationRefusesItToo) {
+  std::string text = dmls::testing::tiny_simulation();
+  text.insert(text.find("[powder]") + 9, "seed = 7\n");
+  text +=
+      "\n[calibration]\nsamples = 4\n\n[[calibration.parameter]]\nkey = \"laser.absorptivity\"\n"
+      "min = 0.2\nmax = 0.8\n\n[[calibration.observation]]\nresponse = \"absorbed_energy\"\n"
+      "at = \"laser.power = 150 W\"\nvalue = \"0.06 J\"\nuncertainty = \"0.001 J\"\n";
+  const std::vector<Diagnostic> refused = problems_of(text);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].key, "powder.seed");
+  EXPECT_NE(refused[0].message.find("calibration.seed"), std::string::npos) << refused[0].message;
+}
+
 }  // namespace
 }  // namespace dmls::config
