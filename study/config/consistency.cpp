@@ -277,12 +277,11 @@ class Rules {
   void seeded_beds() {
     const Setting* seed = config_.find("powder.seed");
     if (seed != nullptr && seed->origin == Origin::file) {
-      const bool campaign = config_.is_campaign();
+      const char* section = config_.is_campaign() ? "campaign" : "calibration";
       fail("powder.seed", "",
-           fmt::format("a {}'s beds take their seeds from {}.seed (each replicate its own); set "
-                       "that instead",
-                       campaign ? "campaign" : "calibration",
-                       campaign ? "campaign" : "calibration"));
+           fmt::format("a {0}'s beds take their seeds from {0}.seed (each replicate its own); "
+                       "set that instead",
+                       section));
     }
   }
 
