@@ -34,8 +34,8 @@ struct Interior {
 
 }  // namespace
 
-BedStructure bed_structure(const engine::Particles& p, const engine::BedSpec& bed,
-                           double layer_top) {
+std::optional<BedStructure> bed_structure(const engine::Particles& p, const engine::BedSpec& bed,
+                                          double layer_top) {
   if (p.empty()) throw std::invalid_argument("bed structure: the bed holds no particle");
   BedStructure s;
   s.particles = p.size();
@@ -53,10 +53,7 @@ BedStructure bed_structure(const engine::Particles& p, const engine::BedSpec& be
   s.d90 = percentile(diameters, 0.9);
 
   const Interior interior{largest, bed.length - largest, largest, bed.width - largest};
-  if (interior.x_max <= interior.x_min || interior.y_max <= interior.y_min) {
-    throw std::invalid_argument(
-        "bed structure: the bed is narrower than two of its largest particles");
-  }
+  if (interior.x_max <= interior.x_min || interior.y_max <= interior.y_min) return std::nullopt;
 
   // Solid fraction of the layer's slab [0, layer_top] over the interior.
   double solid = 0.0;

@@ -9,6 +9,7 @@
 // belonging to it when its centre lies there seen from above.
 
 #include <cstddef>
+#include <optional>
 
 #include "engine/particles.hpp"
 #include "engine/process/process_spec.hpp"
@@ -36,9 +37,10 @@ struct BedStructure {
   double d90 = 0.0;
 };
 
-/// The structure of the bed `p` on `bed` whose top layer ends at `layer_top` (m above the plate).
-/// Throws std::invalid_argument for an empty bed or an interior left empty by the side bands.
-BedStructure bed_structure(const engine::Particles& p, const engine::BedSpec& bed,
-                           double layer_top);
+/// The structure of the bed `p` on `bed` whose top layer ends at `layer_top` (m above the plate);
+/// none for a bed narrower than two of its largest particles, which has no interior to measure
+/// (the run goes on without it). Throws std::invalid_argument for an empty bed.
+std::optional<BedStructure> bed_structure(const engine::Particles& p, const engine::BedSpec& bed,
+                                          double layer_top);
 
 }  // namespace dmls::simulation

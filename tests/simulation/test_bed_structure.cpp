@@ -40,7 +40,7 @@ Particles cubic_layers(int layers, double raised = 0.0) {
 }
 
 TEST(BedStructure, ASimpleCubicLayerPacksAtPiOverSixWithFourContacts) {
-  const BedStructure s = bed_structure(cubic_layers(1), unit_bed(), 1.0);
+  const BedStructure s = bed_structure(cubic_layers(1), unit_bed(), 1.0).value();
   EXPECT_EQ(s.particles, 80u);
   EXPECT_NEAR(s.solid_fraction, std::numbers::pi / 6.0, 1e-14);
   EXPECT_DOUBLE_EQ(s.coordination_number, 4.0);
@@ -52,16 +52,17 @@ TEST(BedStructure, TheSlabCountsTheCapsOfSpheresItCuts) {
   // Two layers: a slab to z = 1 only touches the upper spheres; to z = 1.5 it holds their lower
   // halves, and the packing is pi/6 either way. Each interior sphere touches 4 + 1 others.
   const Particles p = cubic_layers(2);
-  EXPECT_NEAR(bed_structure(p, unit_bed(), 1.0).solid_fraction, std::numbers::pi / 6.0, 1e-14);
+  EXPECT_NEAR(bed_structure(p, unit_bed(), 1.0).value().solid_fraction, std::numbers::pi / 6.0,
+              1e-14);
   // Counting whole spheres by their centres would give 2 pi / 9 here.
-  const BedStructure half = bed_structure(p, unit_bed(), 1.5);
+  const BedStructure half = bed_structure(p, unit_bed(), 1.5).value();
   EXPECT_NEAR(half.solid_fraction, std::numbers::pi / 6.0, 1e-14);
   EXPECT_DOUBLE_EQ(half.coordination_number, 5.0);
   EXPECT_DOUBLE_EQ(half.mean_surface_height, 2.0);
 }
 
 TEST(BedStructure, AlternateColumnsRaisedByHMakeARoughnessOfHalfH) {
-  const BedStructure s = bed_structure(cubic_layers(1, 0.25), unit_bed(), 1.0);
+  const BedStructure s = bed_structure(cubic_layers(1, 0.25), unit_bed(), 1.0).value();
   EXPECT_NEAR(s.surface_roughness, 0.125, 1e-15);
   EXPECT_NEAR(s.mean_surface_height, 1.125, 1e-15);
 }
@@ -73,11 +74,18 @@ TEST(BedStructure, PercentilesAreTheSmallestDiametersThatShareDoesNotExceed) {
   BedSpec bed;
   bed.length = 50.0;
   bed.width = 50.0;
-  const BedStructure s = bed_structure(p, bed, 10.0);
+  const BedStructure s = bed_structure(p, bed, 10.0).value();
   EXPECT_DOUBLE_EQ(s.mean_diameter, 5.5);
   EXPECT_DOUBLE_EQ(s.d10, 1.0);
   EXPECT_DOUBLE_EQ(s.d50, 5.0);
   EXPECT_DOUBLE_EQ(s.d90, 9.0);
+}
+
+TEST(BedStructure, ABedWithoutAnInteriorHasNoStructure) {
+  // 1.9 diameters wide: the bands along the side walls leave nothing between them.
+  BedSpec narrow = unit_bed();
+  narrow.width = 1.9;
+  EXPECT_FALSE(bed_structure(cubic_layers(1), narrow, 1.0).has_value());
 }
 
 TEST(BedStructure, AnEmptyBedIsRefused) {
