@@ -28,6 +28,7 @@
 
 #include "engine/dem_system.hpp"
 #include "engine/io/particle_csv.hpp"
+#include "engine/openmp_wait.hpp"
 
 namespace {
 
@@ -151,6 +152,7 @@ bool pin_to(const std::vector<int>& cores) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dmls::engine::start_again_with_short_openmp_spin(argv);
   std::string start = "settled";
   std::string tiles = "1x1";
   std::string data_dir = DMLS_BENCH_DATA;

@@ -23,6 +23,7 @@
 #include "engine/laser/surface_beam.hpp"
 #include "engine/laser/surface_depth.hpp"
 #include "engine/laser/top_view.hpp"
+#include "engine/openmp_wait.hpp"
 #include "engine/process/bed_walls.hpp"
 #include "engine/thermal/thermal_contacts.hpp"
 #include "engine/thermal/thermal_solver.hpp"
@@ -112,6 +113,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dmls::engine::start_again_with_short_openmp_spin(argv);
   CLI::App app{"thermal-stage benchmark on the settled 14,580-sphere bed"};
   Options o;
   app.add_option("--steps", o.steps, "thermal steps")->check(CLI::PositiveNumber);

@@ -10,6 +10,7 @@ add_library(dmls_engine STATIC
   energy_budget.cpp
   spatial_order.cpp
   neighbor_list.cpp
+  openmp_wait.cpp
   particles.cpp
   thread_governor.cpp
   wall_candidates.cpp

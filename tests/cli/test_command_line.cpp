@@ -61,6 +61,35 @@ TEST_F(CommandLine, VersionIsPrinted) {
   EXPECT_EQ(version.out.rfind("dmls-study ", 0), 0u) << version.out;
 }
 
+// libgomp prints the settings it runs with (OMP_DISPLAY_ENV); the last print is the program's
+// own, after it started again (engine/openmp_wait.hpp).
+std::string spin_count_in_force(const std::string& printed) {
+  const std::string key = "GOMP_SPINCOUNT = '";
+  const std::size_t at = printed.rfind(key);
+  if (at == std::string::npos) return "not printed";
+  const std::size_t begin = at + key.size();
+  return printed.substr(begin, printed.find('\'', begin) - begin);
+}
+
+TEST_F(CommandLine, ThreadsSpinBrieflyAtBarriersUnlessTheUserChoseOtherwise) {
+  const std::string clear = "env -u GOMP_SPINCOUNT -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=verbose ";
+  const Outcome chosen_here =
+      dmls::testing::run_command(clear + DMLS_EXECUTABLE + " --version", folder_);
+  EXPECT_EQ(chosen_here.exit_code, 0);
+  EXPECT_EQ(chosen_here.out.rfind("dmls-study ", 0), 0u) << chosen_here.out;
+  EXPECT_EQ(spin_count_in_force(chosen_here.err), "2000") << chosen_here.err;
+
+  const Outcome users_count = dmls::testing::run_command(
+      clear + "GOMP_SPINCOUNT=77 " + DMLS_EXECUTABLE + " --version", folder_);
+  EXPECT_EQ(spin_count_in_force(users_count.err), "77") << users_count.err;
+
+  // A wait policy of the user's own leaves the spin to libgomp (300,000, or more when active).
+  const Outcome users_policy = dmls::testing::run_command(
+      clear + "OMP_WAIT_POLICY=passive " + DMLS_EXECUTABLE + " --version", folder_);
+  EXPECT_NE(spin_count_in_force(users_policy.err), "2000") << users_policy.err;
+  EXPECT_NE(spin_count_in_force(users_policy.err), "not printed") << users_policy.err;
+}
+
 TEST_F(CommandLine, BadUsageExitsWithTwo) {
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("--no-such-option").exit_code, 2);
