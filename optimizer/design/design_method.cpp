@@ -13,8 +13,8 @@ namespace dmls::design {
 
 namespace {
 
-/// A maximin Latin hypercube, or a random one without space filling. It grows by a maximin
-/// hypercube of the missing count seeded after the stored points (a single point is a random
+/// A maximin Latin hypercube, or a random one without space filling. It grows by a hypercube of
+/// the missing count of the same kind, seeded after the stored points (a single point is a random
 /// one: the search needs two), so the union is no longer one Latin hypercube (docs/designs.md).
 class LatinHypercubeMethod final : public DesignMethod {
  public:
@@ -26,10 +26,10 @@ class LatinHypercubeMethod final : public DesignMethod {
     return {std::move(lhs.points), lhs.report};
   }
   std::optional<Eigen::MatrixXd> extension(int stored, int total, int k, std::uint64_t seed,
-                                           const DesignOptions&) const override {
+                                           const DesignOptions& options) const override {
     const int missing = total - stored;
     const std::uint64_t after = seed + static_cast<std::uint64_t>(stored);
-    if (missing == 1) return random_latin_hypercube(1, k, after);
+    if (!options.maximin || missing == 1) return random_latin_hypercube(missing, k, after);
     return maximin_latin_hypercube(missing, k, after).points;
   }
 };

@@ -92,6 +92,15 @@ TEST(DesignMethod, ALatinHypercubeGrowsByAHypercubeSeededAfterTheStoredPoints) {
   EXPECT_EQ(*one, random_latin_hypercube(1, kFactors, kSeed + kSamples));
 }
 
+TEST(DesignMethod, ALatinHypercubeWithoutSpaceFillingGrowsByARandomOne) {
+  DesignOptions random;
+  random.maximin = false;
+  const auto more = method("lhs").extension(kSamples, kSamples + 5, kFactors, kSeed, random);
+  ASSERT_TRUE(more.has_value());
+  EXPECT_EQ(*more, random_latin_hypercube(5, kFactors, kSeed + kSamples));
+  EXPECT_NE(*more, maximin_latin_hypercube(5, kFactors, kSeed + kSamples).points);
+}
+
 TEST(DesignMethod, AFactorialGridDoesNotGrow) {
   EXPECT_FALSE(method("factorial").extension(27, 30, kFactors, kSeed, {}).has_value());
 }
