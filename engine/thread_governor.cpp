@@ -27,7 +27,8 @@ void ThreadGovernor::record(std::int64_t steps, double seconds) {
   } else {
     if (phase_.seconds < kProbeSeconds) return;
     probing_ = false;
-    if (phase_.rate() > kMargin * choice_rate_) {
+    const double margin = other() == 1 ? kMarginToOne : kMarginToTeam;
+    if (phase_.rate() > margin * choice_rate_) {
       choice_ = other();
       wait_ = kShortestWait;
     } else {

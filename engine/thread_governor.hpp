@@ -11,13 +11,17 @@ namespace dmls::engine {
 /// a team of two can run slower than one thread (docs/performance.md, "On a busy machine"). The
 /// governor makes the slowdown no worse than the CPU share left: the steps run on the choice that
 /// was faster, timed, and now and then on the other for kProbeSeconds (a probe), whose mean rate
-/// is compared with the choice's mean rate since the last probe; the faster by kMargin becomes the
-/// choice. Means over many steps, because a busy team's rate is bimodal (fast while both threads
-/// hold a core, a tenth of that while one waits for the other). A probe that loses doubles the
-/// time to the next, from kShortestWait to kLongestWait seconds of steps, which bounds what
-/// probing costs a quiet machine (where the team wins every probe) to 1-3 % in the first seconds
-/// and under 0.5 % after a minute; a switch starts over. A process keeps one governor over its
-/// stages (DemSystem::set_governor), so the waits carry over.
+/// is compared with the choice's mean rate since the last probe; the faster by a margin becomes the
+/// choice: one thread when it is faster by kMarginToOne, the team when it is faster by
+/// kMarginToTeam. The margins differ because the costs do: a team kept while it is a little
+/// slower makes a two-thread run slower than a one-thread run, which a busy machine must never see,
+/// while one thread kept while the team is a little faster loses only that little. Means over many
+/// steps, because a busy team's rate is bimodal (fast while both threads hold a core, a tenth of
+/// that while one waits for the other). A probe that loses doubles the time to the next, from
+/// kShortestWait to kLongestWait seconds of steps, which bounds what probing costs a quiet machine
+/// (where the team wins every probe) to 1-3 % in the first seconds and under 0.5 % after a minute;
+/// a switch starts over. A process keeps one governor over its stages (DemSystem::set_governor), so
+/// the waits carry over.
 ///
 /// The engine's results do not depend on the thread count (each particle sums its contacts in a
 /// fixed order), so the governor changes how long a run takes and nothing else.
@@ -43,8 +47,10 @@ class ThreadGovernor {
   static constexpr double kProbeSeconds = 0.15;
   static constexpr double kShortestWait = 1.0;  ///< s of steps between probes after a switch
   static constexpr double kLongestWait = 16.0;
-  /// A probe must be this much faster than the choice to replace it (noise is not a reason).
-  static constexpr double kMargin = 1.1;
+  /// A probe must be this much faster than the choice to replace it (noise is not a reason): a
+  /// probe's mean over kProbeSeconds scatters by 1-2 % on a quiet machine.
+  static constexpr double kMarginToOne = 1.03;
+  static constexpr double kMarginToTeam = 1.1;
 
  private:
   /// Steps and seconds accumulated over a phase (the choice's since the last probe, or a probe).

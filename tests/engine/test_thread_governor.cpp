@@ -73,11 +73,25 @@ TEST(ThreadGovernor, GoesToOneThreadWhenTheTeamIsSlowerAndBackWhenTheLoadGoes) {
   EXPECT_EQ(governor.choice(), 2);
 }
 
-TEST(ThreadGovernor, NoiseWithinTheMarginChangesNothing) {
+TEST(ThreadGovernor, NoiseWithinTheMarginsChangesNothing) {
+  ThreadGovernor team(2);
+  // One thread 2 % faster than the team: within kMarginToOne (1.03), the team stays.
+  run_for(team, 60.0, [](int threads, int) { return threads == 2 ? 1.02e-3 : 1e-3; });
+  EXPECT_EQ(team.choice(), 2);
+  // The team 5 % faster than one thread, on a governor that chose one: within kMarginToTeam
+  // (1.1), one thread stays.
+  ThreadGovernor one(2);
+  run_for(one, 20.0, [](int threads, int) { return threads == 2 ? 2e-3 : 1.05e-3; });
+  ASSERT_EQ(one.choice(), 1);
+  run_for(one, 60.0, [](int threads, int) { return threads == 2 ? 1e-3 : 1.05e-3; });
+  EXPECT_EQ(one.choice(), 1);
+}
+
+TEST(ThreadGovernor, ATeamAFewPerCentSlowerThanOneThreadIsLeft) {
+  // A two-thread run must not be slower than a one-thread run: one thread 5 % faster is taken.
   ThreadGovernor governor(2);
-  // One thread 5 % faster than the team: not worth a switch (kMargin 1.1).
-  run_for(governor, 60.0, [](int threads, int) { return threads == 2 ? 1.05e-3 : 1e-3; });
-  EXPECT_EQ(governor.choice(), 2);
+  run_for(governor, 20.0, [](int threads, int) { return threads == 2 ? 1.05e-3 : 1e-3; });
+  EXPECT_EQ(governor.choice(), 1);
 }
 
 TEST(ThreadGovernor, ChunksLastAboutTheirTimeAndOneThreadIsNeverGoverned) {
