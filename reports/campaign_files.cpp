@@ -68,8 +68,29 @@ csv::CsvFile required_csv(const fs::path& file) {
 
 }  // namespace
 
-fs::path CampaignFiles::point_directory(int id) const {
-  return directory / "points" / fmt::format("{:06d}", id);
+std::string record_name(int id, int replicate) {
+  return replicate <= 1 ? fmt::format("{:06d}", id) : fmt::format("{:06d}-r{}", id, replicate);
+}
+
+fs::path CampaignFiles::record_directory(int id, int replicate) const {
+  return directory / "points" / record_name(id, replicate);
+}
+
+int CampaignFiles::replicate(std::size_t row) const {
+  return results.has_column("replicate") ? static_cast<int>(results.number(row, "replicate")) : 1;
+}
+
+std::optional<std::size_t> CampaignFiles::response_index(const std::string& name) const {
+  for (std::size_t k = 0; k < responses.size(); ++k) {
+    if (responses[k] == name) return k;
+  }
+  return std::nullopt;
+}
+
+std::string CampaignFiles::run_label(std::size_t row) const {
+  const int r = replicate(row);
+  return r <= 1 ? fmt::format("point {}", id(row))
+                : fmt::format("point {} replicate {}", id(row), r);
 }
 
 std::vector<std::size_t> CampaignFiles::done_rows() const {

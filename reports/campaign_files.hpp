@@ -46,7 +46,15 @@ struct CampaignFiles {
   std::size_t design_points = 0;            ///< ids 1 to design_points; added points follow
   std::vector<int> added_rounds;            ///< the round of each added point, in id order
 
-  std::filesystem::path point_directory(int id) const;
+  /// The directory of point `id`'s run on replicate bed `replicate` (1: the campaign's own bed).
+  std::filesystem::path record_directory(int id, int replicate) const;
+  /// A row's point id, and its replicate bed (1 in a store without replicates).
+  int id(std::size_t row) const { return static_cast<int>(results.number(row, "id")); }
+  int replicate(std::size_t row) const;
+  /// The column of `name` among `responses`, when it is one.
+  std::optional<std::size_t> response_index(const std::string& name) const;
+  /// "point 3", or "point 3 replicate 2" for a replicate's run.
+  std::string run_label(std::size_t row) const;
   /// Rows of results.csv whose status is done.
   std::vector<std::size_t> done_rows() const;
   /// design, refinement or verification: results.csv's kind column.
@@ -58,6 +66,11 @@ struct CampaignFiles {
     return display_unit(response_units[response]);
   }
 };
+
+/// The name of a run's directory under the store's points/, and of its group in campaign.h5:
+/// 000001, or 000001-r2 for replicate 2. The campaign store names them by it and the reports find
+/// them by it.
+std::string record_name(int id, int replicate);
 
 /// Reads the store in `directory`. Throws ReportError when it is not a campaign store (no
 /// manifest.json) or a file it must have is missing or malformed.

@@ -1,6 +1,7 @@
 #include "campaign_plots.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -159,6 +160,18 @@ std::optional<double> optimum_value(const std::vector<std::pair<std::string, dou
   return std::nullopt;
 }
 
+/// "laser.power = 100 W, laser.speed = 800 mm/s" of the point in `row`.
+std::string factor_values(const CampaignFiles& files, std::size_t row) {
+  std::string text;
+  for (std::size_t j = 0; j < files.factors.size(); ++j) {
+    const DisplayUnit unit = files.factor_unit(j);
+    text += fmt::format("{}{} = {:.4g}{}{}", text.empty() ? "" : ", ", files.factors[j].key,
+                        files.results.number(row, files.factors[j].key) * unit.scale,
+                        unit.unit.empty() ? "" : " ", unit.unit);
+  }
+  return text;
+}
+
 }  // namespace
 
 Plot design_matrix_plot(const CampaignFiles& files) {
@@ -227,53 +240,99 @@ Plot response_factor_plot(const CampaignFiles& files, std::size_t response) {
   return plot;
 }
 
+std::vector<ChosenPoint> chosen_points(const CampaignFiles& files) {
+  std::vector<ChosenPoint> chosen;
+  // A point once for each thing it is chosen for, however many replicate runs it has.
+  const auto choose = [&chosen](int id, std::string label) {
+    if (std::none_of(chosen.begin(), chosen.end(),
+                     [&](const ChosenPoint& p) { return p.id == id && p.label == label; })) {
+      chosen.push_back({id, std::move(label)});
+    }
+  };
+  const std::vector<std::size_t> done = files.done_rows();
+  const auto objective =
+      files.intent.objective ? files.response_index(*files.intent.objective) : std::nullopt;
+  if (objective && !done.empty()) {
+    const std::string& name = files.responses[*objective];
+    std::size_t best = done.front(), worst = done.front();
+    for (const std::size_t r : done) {
+      const double v = files.results.number(r, name);
+      const bool better = files.intent.maximize ? v > files.results.number(best, name)
+                                                : v < files.results.number(best, name);
+      const bool worse = files.intent.maximize ? v < files.results.number(worst, name)
+                                               : v > files.results.number(worst, name);
+      if (better) best = r;
+      if (worse) worst = r;
+    }
+    choose(files.id(best), "best " + name);
+    if (worst != best) choose(files.id(worst), "worst " + name);
+  }
+  for (const std::size_t r : done) {
+    if (files.kind(r) == "verification") choose(files.id(r), "verification");
+  }
+  // A study without an objective (the reference model's two-level studies) compares its few
+  // points with each other: each gets a colour and its factor values as the label.
+  if (chosen.empty()) {
+    for (const std::size_t r : done) choose(files.id(r), factor_values(files, r));
+    if (chosen.size() > std::size(plot_style::kLineColours)) chosen.clear();
+  }
+  return chosen;
+}
+
 Plot point_temperatures_plot(const CampaignFiles& files, const std::vector<ChosenPoint>& chosen) {
-  csv::CsvTable table({"point", "time_ms", "mean_temperature_K"});
-  std::vector<int> ids;
+  csv::CsvTable table({"point", "replicate", "time_ms", "mean_temperature_K"});
+  std::vector<std::size_t> run_rows;  // one block per run (a point on one replicate bed)
+  bool others = false;
   for (const std::size_t row : files.done_rows()) {
-    const int id = static_cast<int>(files.results.number(row, "id"));
-    const fs::path series = files.point_directory(id) / "timeseries.csv";
+    const int id = files.id(row);
+    const int replicate = files.replicate(row);
+    const fs::path series = files.record_directory(id, replicate) / "timeseries.csv";
     if (!fs::exists(series)) continue;
     const csv::CsvFile history = csv::CsvFile::read(series);
-    for (const std::size_t r : thermal_rows(history)) {
-      table.add_row({static_cast<long long>(id), history.number(r, "time") * 1e3,
-                     history.number(r, "mean_temperature")});
+    const std::vector<std::size_t> rows = thermal_rows(history);
+    if (rows.empty()) continue;
+    for (const std::size_t r : rows) {
+      table.add_row({static_cast<long long>(id), static_cast<long long>(replicate),
+                     history.number(r, "time") * 1e3, history.number(r, "mean_temperature")});
     }
-    ids.push_back(id);
+    run_rows.push_back(rows.size());
+    others = others || std::none_of(chosen.begin(), chosen.end(),
+                                    [&](const ChosenPoint& p) { return p.id == id; });
   }
   Plot plot;
   plot.name = "point_temperatures";
   plot.title = "Mean bed temperature of every point";
   plot.caption =
       "Mean temperature of the whole bed against process time over the laser and hold stages, "
-      "one line per finished point (grey), the chosen points in colour. The laser stage lasts "
-      "longer at lower scan speed, so the curves turn at different times.";
-  plot.data.push_back(plot_data("point_temperatures.csv", table));
-  std::string clauses;
-  bool grey_titled = false;
-  for (const int id : ids) {
-    const bool is_chosen =
-        std::any_of(chosen.begin(), chosen.end(), [&](const ChosenPoint& p) { return p.id == id; });
-    if (is_chosen) continue;
-    clauses += fmt::format(
-        "{}\"point_temperatures.csv\" using \"time_ms\":(column(\"point\") == {} ? "
-        "column(\"mean_temperature_K\") : NaN) with lines lw 1 lc rgb \"#bbbbbb\" {}",
-        clauses.empty() ? "" : ", \\\n       ", id,
-        grey_titled ? "notitle" : "title \"other points\"");
-    grey_titled = true;
+      "one line per finished run (grey; with replicates, one per replicate bed), the chosen "
+      "points in colour. The laser stage lasts longer at lower scan speed, so the curves turn at "
+      "different times.";
+  // Each run is a block of its own: one clause draws every run of a selection and gnuplot reads
+  // the file once for it (a clause per run read it once per run: 53 s for 96 runs).
+  plot.data.push_back(blocked_plot_data("point_temperatures.csv", table, run_rows));
+  std::string chosen_test;
+  for (const ChosenPoint& p : chosen) {
+    chosen_test +=
+        fmt::format("{}column(\"point\") == {}", chosen_test.empty() ? "" : " || ", p.id);
+  }
+  std::vector<std::string> clauses;
+  if (others) {
+    clauses.push_back(fmt::format(
+        "\"point_temperatures.csv\" using \"time_ms\":({}column(\"mean_temperature_K\")) with "
+        "lines lw 1 lc rgb \"#bbbbbb\" title \"other points\"",
+        chosen_test.empty() ? "" : "(" + chosen_test + ") ? NaN : "));
   }
   for (std::size_t n = 0; n < chosen.size(); ++n) {
-    clauses += fmt::format(
-        "{}\"point_temperatures.csv\" using \"time_ms\":(column(\"point\") == {} ? "
+    clauses.push_back(fmt::format(
+        "\"point_temperatures.csv\" using \"time_ms\":(column(\"point\") == {} ? "
         "column(\"mean_temperature_K\") : NaN) with lines lw 2.5 lc rgb \"{}\" title {}",
-        clauses.empty() ? "" : ", \\\n       ", chosen[n].id,
-        plot_style::kLineColours[n % std::size(plot_style::kLineColours)],
-        gnuplot_quoted(fmt::format("point {} ({})", chosen[n].id, chosen[n].label)));
+        chosen[n].id, plot_style::kLineColours[n % std::size(plot_style::kLineColours)],
+        gnuplot_quoted(fmt::format("point {} ({})", chosen[n].id, chosen[n].label))));
   }
   plot.commands =
       "  set xlabel \"time (ms)\"\n  set ylabel \"mean bed temperature (K)\"\n"
       "  set grid\n  set key bottom right opaque box\n  plot " +
-      clauses + "\n";
+      fmt::format("{}", fmt::join(clauses, ", \\\n       ")) + "\n";
   return plot;
 }
 

@@ -23,6 +23,10 @@ struct ChosenPoint {
 
 Plot design_matrix_plot(const CampaignFiles& files);
 Plot response_factor_plot(const CampaignFiles& files, std::size_t response);
+/// The points drawn in colour: the best and the worst run by the objective and the verification
+/// point, each once for each of these it is (a point of several replicate runs once); without an
+/// objective, each point labelled by its factor values, when there are few enough to tell apart.
+std::vector<ChosenPoint> chosen_points(const CampaignFiles& files);
 Plot point_temperatures_plot(const CampaignFiles& files, const std::vector<ChosenPoint>& chosen);
 /// `constraints` (optimum.json's) decide which points count for the best value so far: a point
 /// that breaks one of them is drawn but never the best.

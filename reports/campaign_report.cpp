@@ -30,13 +30,6 @@ std::string shown(double value) {
   return std::isfinite(value) ? fmt::format("{:.5g}", value) : "–";
 }
 
-std::optional<std::size_t> response_index(const CampaignFiles& files, const std::string& name) {
-  for (std::size_t k = 0; k < files.responses.size(); ++k) {
-    if (files.responses[k] == name) return k;
-  }
-  return std::nullopt;
-}
-
 /// A store table's rows as display_rows gives them, a dash in an empty cell.
 std::vector<std::vector<std::string>> table_rows(const CampaignFiles& files,
                                                  const csv::CsvFile& table,
@@ -143,17 +136,18 @@ void add_problems(HtmlPage& page, const CampaignFiles& files) {
   std::vector<std::string> problems;
   for (std::size_t r = 0; r < files.results.rows(); ++r) {
     const std::string& status = files.results.text(r, "status");
-    const int id = static_cast<int>(files.results.number(r, "id"));
+    const std::string run = files.run_label(r);
     if (status == "failed") {
-      problems.push_back(fmt::format("point {} failed: {}", id, files.results.text(r, "error")));
+      problems.push_back(fmt::format("{} failed: {}", run, files.results.text(r, "error")));
     } else if (status == "pending") {
-      problems.push_back(fmt::format("point {} has not run yet", id));
+      problems.push_back(fmt::format("{} has not run yet", run));
     }
-    const auto summary = optional_json(files.point_directory(id) / "summary.json");
+    const auto summary =
+        optional_json(files.record_directory(files.id(r), files.replicate(r)) / "summary.json");
     if (!summary) continue;
     const json warnings = summary->value("warnings", json::array());
     for (const auto& warning : warnings) {
-      problems.push_back(fmt::format("point {}: {}", id, warning.get<std::string>()));
+      problems.push_back(fmt::format("{}: {}", run, warning.get<std::string>()));
     }
   }
   if (problems.empty()) {
@@ -317,55 +311,6 @@ void add_optimum(HtmlPage& page, const CampaignFiles& files,
   }
 }
 
-/// "laser.power = 100 W, laser.speed = 800 mm/s" of the point in `row`.
-std::string factor_values(const CampaignFiles& files, std::size_t row) {
-  std::string text;
-  for (std::size_t j = 0; j < files.factors.size(); ++j) {
-    const DisplayUnit unit = files.factor_unit(j);
-    text += fmt::format("{}{} = {:.4g}{}{}", text.empty() ? "" : ", ", files.factors[j].key,
-                        files.results.number(row, files.factors[j].key) * unit.scale,
-                        unit.unit.empty() ? "" : " ", unit.unit);
-  }
-  return text;
-}
-
-std::vector<ChosenPoint> chosen_points(const CampaignFiles& files) {
-  std::vector<ChosenPoint> chosen;
-  const std::vector<std::size_t> done = files.done_rows();
-  const auto objective =
-      files.intent.objective ? response_index(files, *files.intent.objective) : std::nullopt;
-  if (objective && !done.empty()) {
-    const std::string& name = files.responses[*objective];
-    std::size_t best = done.front(), worst = done.front();
-    for (const std::size_t r : done) {
-      const double v = files.results.number(r, name);
-      const bool better = files.intent.maximize ? v > files.results.number(best, name)
-                                                : v < files.results.number(best, name);
-      const bool worse = files.intent.maximize ? v < files.results.number(worst, name)
-                                               : v > files.results.number(worst, name);
-      if (better) best = r;
-      if (worse) worst = r;
-    }
-    chosen.push_back({static_cast<int>(files.results.number(best, "id")), "best " + name});
-    if (worst != best) {
-      chosen.push_back({static_cast<int>(files.results.number(worst, "id")), "worst " + name});
-    }
-  }
-  for (const std::size_t r : done) {
-    if (files.kind(r) == "verification") {
-      chosen.push_back({static_cast<int>(files.results.number(r, "id")), "verification"});
-    }
-  }
-  // A study without an objective (the reference model's two-level studies) compares its few
-  // points with each other: each gets a colour and its factor values as the label.
-  if (chosen.empty() && done.size() <= std::size(plot_style::kLineColours)) {
-    for (const std::size_t r : done) {
-      chosen.push_back({static_cast<int>(files.results.number(r, "id")), factor_values(files, r)});
-    }
-  }
-  return chosen;
-}
-
 /// The point whose process is shown in detail: the verification run, else the best point.
 std::optional<ChosenPoint> detailed_point(const std::vector<ChosenPoint>& chosen) {
   for (const ChosenPoint& p : chosen) {
@@ -393,7 +338,7 @@ void draw_surrogate_plots(const CampaignFiles& files, const PlotFolder& folder,
   const std::vector<std::pair<std::string, double>> optimum_point =
       optimum ? optimum->point : std::vector<std::pair<std::string, double>>{};
   for (const FittedResponse& fitted : surrogates.responses) {
-    const auto k = response_index(files, fitted.name);
+    const auto k = files.response_index(fitted.name);
     if (!k) continue;  // fitted, but not among the responses results.csv shows
     const auto missing = [&](const std::string& file) {
       notes.push_back(fmt::format("{} is absent, so its plot is missing.", file));
@@ -444,7 +389,7 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
   }
   plots.overview.push_back(folder.draw(point_temperatures_plot(files, chosen)));
   if (files.intent.objective) {
-    if (const auto k = response_index(files, *files.intent.objective)) {
+    if (const auto k = files.response_index(*files.intent.objective)) {
       plots.overview.push_back(folder.draw(objective_history_plot(
           files, *k, files.intent.maximize,
           optimum ? optimum->constraints : std::vector<OptimumConstraint>{})));
@@ -469,7 +414,7 @@ CampaignPlots draw_plots(const CampaignFiles& files, const PlotFolder& folder,
     }
   }
   if (detailed) {
-    plots.point = draw_simulation_plots(files.point_directory(detailed->id),
+    plots.point = draw_simulation_plots(files.record_directory(detailed->id, 1),
                                         folder.subfolder(point_folder_name(detailed->id)), notes);
   }
   return plots;
@@ -554,7 +499,7 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
     add_plots(page, plots.point, folder.path() / point_folder_name(detailed->id), sub);
     if (files.intent.paraview) {
       const ParaviewExport exported =
-          export_paraview(files.point_directory(detailed->id), directory / "paraview");
+          export_paraview(files.record_directory(detailed->id, 1), directory / "paraview");
       add_paraview_section(page, exported, fmt::format("paraview/ ({})", label));
     }
   }

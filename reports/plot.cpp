@@ -93,16 +93,26 @@ PlotData plot_data(std::string file, const csv::CsvTable& table) {
 }
 
 PlotData grid_plot_data(std::string file, const csv::CsvTable& table, std::size_t scan) {
-  std::string text = plot_data({}, table).text;
-  std::string gridded;
-  std::size_t line = 0;
-  for (std::size_t start = 0, end; start < text.size(); start = end + 1) {
+  return blocked_plot_data(std::move(file), table,
+                           std::vector<std::size_t>(table.rows() / scan, scan));
+}
+
+PlotData blocked_plot_data(std::string file, const csv::CsvTable& table,
+                           const std::vector<std::size_t>& block_rows) {
+  const std::string text = plot_data({}, table).text;
+  std::string blocked;
+  std::size_t row = 0;  // data rows copied; the header is line 0
+  std::size_t block = 0, block_end = block_rows.empty() ? 0 : block_rows[0];
+  for (std::size_t start = 0, line = 0, end; start < text.size(); start = end + 1, ++line) {
     end = text.find('\n', start);
-    gridded += text.substr(start, end - start + 1);
-    if (line > 0 && line % scan == 0) gridded += '\n';
-    ++line;
+    blocked += text.substr(start, end - start + 1);
+    if (line == 0) continue;
+    if (++row == block_end && block < block_rows.size()) {
+      blocked += '\n';
+      if (++block < block_rows.size()) block_end += block_rows[block];
+    }
   }
-  return {std::move(file), gridded};
+  return {std::move(file), blocked};
 }
 
 std::string gnuplot_quoted(const std::string& text) {

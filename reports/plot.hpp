@@ -23,6 +23,10 @@ PlotData plot_data(std::string file, const csv::CsvTable& table);
 /// A table on a grid: a blank line after every `scan` rows, as gnuplot's surfaces and contours
 /// need (CSV readers skip blank lines).
 PlotData grid_plot_data(std::string file, const csv::CsvTable& table, std::size_t scan);
+/// A table in blocks of rows, the k-th `block_rows[k]` (> 0) rows long, with a blank line after
+/// each: gnuplot's lines break there, so one plot clause draws every block as a line of its own.
+PlotData blocked_plot_data(std::string file, const csv::CsvTable& table,
+                           const std::vector<std::size_t>& block_rows);
 
 struct Plot {
   std::string name;     ///< file stem: NAME.csv, NAME.gp, NAME.png, NAME.svg

@@ -79,6 +79,7 @@ add_executable(dmls_tests
   reports/test_display_tables.cpp
   reports/test_zero_contour.cpp
   reports/test_compare_report.cpp
+  reports/test_campaign_plots.cpp
   cli/test_command_line.cpp
   simulation/test_mechanics_progress.cpp
   simulation/test_bed_structure.cpp

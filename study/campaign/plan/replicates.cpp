@@ -1,7 +1,5 @@
 #include "campaign/plan/replicates.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 
 namespace dmls::campaign {
@@ -54,10 +52,6 @@ void apply_replicate(config::Config& point, const ReplicateSettings& s, int repl
   const double reach = std::min(point.real("laser.hatch"), 2.0 * point.real("laser.margin"));
   point.set("laser.shift_x", fx * reach);
   point.set("laser.shift_y", fy * reach);
-}
-
-std::string replicate_suffix(int replicate) {
-  return replicate <= 1 ? std::string() : fmt::format("-r{}", replicate);
 }
 
 }  // namespace dmls::campaign

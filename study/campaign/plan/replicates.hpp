@@ -10,7 +10,6 @@
 // default when N > 1) replicate r also shifts the scan rectangle by its own fraction of a hatch.
 
 #include <cstdint>
-#include <string>
 
 #include "config/config.hpp"
 
@@ -38,8 +37,5 @@ std::pair<double, double> placement_fractions(std::uint64_t campaign_seed, int r
 /// point (whose factors are already set). The shift is its fractions times the hatch, but at most
 /// the margin either way, so the scan never leaves the bed.
 void apply_replicate(config::Config& point, const ReplicateSettings& settings, int replicate);
-
-/// "" for replicate 1, "-r2" for replicate 2, ...: the suffix of its record's directory.
-std::string replicate_suffix(int replicate);
 
 }  // namespace dmls::campaign

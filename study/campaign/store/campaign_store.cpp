@@ -17,6 +17,7 @@
 #include "csv/csv_table.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "reports/analysis_files.hpp"
+#include "reports/campaign_files.hpp"
 #include "store/hdf5_writer.hpp"
 
 namespace dmls::campaign {
@@ -40,9 +41,9 @@ void write_atomically(const fs::path& file, const std::string& text) {
   fs::rename(temporary, file);
 }
 
-/// The name of a record's directory under points/: 000001, or 000001-r2 for replicate 2.
+/// The name of a record's directory under points/ (reports::record_name: the reports find it so).
 std::string record_name(const RecordKey& key) {
-  return fmt::format("{:06d}", key.point) + replicate_suffix(key.replicate);
+  return reports::record_name(key.point, key.replicate);
 }
 
 json read_json(const fs::path& file) {
