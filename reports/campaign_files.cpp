@@ -80,6 +80,12 @@ int CampaignFiles::replicate(std::size_t row) const {
   return results.has_column("replicate") ? static_cast<int>(results.number(row, "replicate")) : 1;
 }
 
+int CampaignFiles::replicates() const {
+  int most = 1;
+  for (std::size_t r = 0; r < results.rows(); ++r) most = std::max(most, replicate(r));
+  return most;
+}
+
 std::optional<std::size_t> CampaignFiles::response_index(const std::string& name) const {
   for (std::size_t k = 0; k < responses.size(); ++k) {
     if (responses[k] == name) return k;

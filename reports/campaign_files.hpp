@@ -51,6 +51,8 @@ struct CampaignFiles {
   /// A row's point id, and its replicate bed (1 in a store without replicates).
   int id(std::size_t row) const { return static_cast<int>(results.number(row, "id")); }
   int replicate(std::size_t row) const;
+  /// The replicate beds each point runs on: the largest replicate in results.csv (1 without).
+  int replicates() const;
   /// The column of `name` among `responses`, when it is one.
   std::optional<std::size_t> response_index(const std::string& name) const;
   /// "point 3", or "point 3 replicate 2" for a replicate's run.

@@ -79,16 +79,14 @@ void add_purpose(HtmlPage& page, const CampaignFiles& files, const ReportOptions
   page.heading("Purpose and inputs");
   page.paragraph(files.intent.description.empty() ? "The campaign file gives no description."
                                                   : files.intent.description);
-  int done = 0, failed = 0, replicates = 1;
+  int done = 0, failed = 0;
   std::set<std::string> ids;
   for (std::size_t r = 0; r < files.results.rows(); ++r) {
     done += files.results.text(r, "status") == "done";
     failed += files.results.text(r, "status") == "failed";
     ids.insert(files.results.text(r, "id"));
-    if (files.results.has_column("replicate")) {
-      replicates = std::max(replicates, static_cast<int>(files.results.number(r, "replicate")));
-    }
   }
+  const int replicates = files.replicates();
   page.definitions({
       {"campaign", files.manifest.value("campaign", std::string())},
       {"design",
@@ -495,6 +493,13 @@ ReportOutcome write_campaign_report(const fs::path& directory, const ReportOptio
   if (detailed) {
     const std::string label = fmt::format("point {} ({})", detailed->id, detailed->label);
     page.heading(fmt::format("The process of {}", label));
+    if (const int beds = files.replicates(); beds > 1) {
+      page.paragraph(fmt::format(
+          "Its run on replicate bed 1 (points/{}/). The runs on the other {} beds are in "
+          "points/{}/ and after, each with a report of its own (dmls-study report on its "
+          "directory).",
+          record_name(detailed->id, 1), beds - 1, record_name(detailed->id, 2)));
+    }
     const std::string sub = "plots/" + point_folder_name(detailed->id) + "/";
     add_plots(page, plots.point, folder.path() / point_folder_name(detailed->id), sub);
     if (files.intent.paraview) {

@@ -64,6 +64,7 @@ TEST_F(ReplicatedStore, RunsAreNamedAsTheStoreNamesTheirDirectories) {
   EXPECT_EQ(dmls::reports::record_name(7, 3), "000007-r3");
   EXPECT_EQ(files_.run_label(0), "point 1");
   EXPECT_EQ(files_.run_label(1), "point 1 replicate 2");
+  EXPECT_EQ(files_.replicates(), 2);
 }
 
 TEST_F(ReplicatedStore, EveryRunIsOneLineOfItsOwnReadFromItsOwnDirectory) {
