@@ -107,7 +107,7 @@ PlotData blocked_plot_data(std::string file, const csv::CsvTable& table,
     end = text.find('\n', start);
     blocked += text.substr(start, end - start + 1);
     if (line == 0) continue;
-    if (++row == block_end && block < block_rows.size()) {
+    if (++row == block_end) {
       blocked += '\n';
       if (++block < block_rows.size()) block_end += block_rows[block];
     }

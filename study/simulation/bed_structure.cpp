@@ -46,14 +46,14 @@ std::optional<BedStructure> bed_structure(const engine::Particles& p, const engi
     largest = std::max(largest, diameters[i]);
     s.mean_diameter += diameters[i];
   }
+  const Interior interior{largest, bed.length - largest, largest, bed.width - largest};
+  if (interior.x_max <= interior.x_min || interior.y_max <= interior.y_min) return std::nullopt;
+
   s.mean_diameter /= static_cast<double>(p.size());
   std::sort(diameters.begin(), diameters.end());
   s.d10 = percentile(diameters, 0.1);
   s.d50 = percentile(diameters, 0.5);
   s.d90 = percentile(diameters, 0.9);
-
-  const Interior interior{largest, bed.length - largest, largest, bed.width - largest};
-  if (interior.x_max <= interior.x_min || interior.y_max <= interior.y_min) return std::nullopt;
 
   // Solid fraction of the layer's slab [0, layer_top] over the interior.
   double solid = 0.0;
