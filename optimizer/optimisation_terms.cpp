@@ -14,8 +14,22 @@ PointFunction mean_of(std::shared_ptr<const Surrogate> surrogate) {
   };
 }
 
+namespace {
+
+double scale_of(double limit) {
+  return limit != 0.0 ? std::abs(limit) : 1.0;
+}
+
+}  // namespace
+
 double limit_scale(const Constraint& constraint) {
-  return constraint.limit != 0.0 ? std::abs(constraint.limit) : 1.0;
+  return scale_of(constraint.limit);
+}
+
+bool meets(double value, Relation relation, double limit, double tolerance) {
+  const double slack = tolerance * scale_of(limit);
+  const double excess = relation == Relation::at_most ? value - limit : limit - value;
+  return excess <= slack;
 }
 
 double constraint_margin(const std::vector<Constraint>& constraints, const Eigen::VectorXd& point) {

@@ -34,6 +34,12 @@ struct Constraint {
 /// accept a violation of percents.
 double limit_scale(const Constraint& constraint);
 
+/// Whether `value` keeps `relation` to `limit` within `tolerance` times limit_scale: the one
+/// judgement of "satisfied" for the optimiser's result and for a simulation of it, so that a
+/// value on its limit (an active build-rate bound, v h = 80 mm^2/s in floating point) is not
+/// satisfied by the one and missed by the other.
+bool meets(double value, Relation relation, double limit, double tolerance);
+
 /// How far `point` lies inside the constraints: the smallest slack (limit - g or g - limit) over
 /// limit_scale, negative where a constraint is broken; +infinity without constraints.
 double constraint_margin(const std::vector<Constraint>& constraints, const Eigen::VectorXd& point);

@@ -58,10 +58,9 @@ class CubeProblem {
     std::vector<ConstraintResult> results;
     for (const Constraint& c : constraints_) {
       const double value = c.value(point(u));
-      const double slack = tolerance * limit_scale(c);
-      const double excess = c.relation == Relation::at_most ? value - c.limit : c.limit - value;
-      results.push_back({c.name, value, c.relation, c.limit, excess <= slack,
-                         std::abs(value - c.limit) <= slack});
+      results.push_back({c.name, value, c.relation, c.limit,
+                         meets(value, c.relation, c.limit, tolerance),
+                         std::abs(value - c.limit) <= tolerance * limit_scale(c)});
     }
     return results;
   }

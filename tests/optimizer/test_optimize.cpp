@@ -64,6 +64,22 @@ TEST(Optimize, ConstrainedMaximumOnTheUnitDisc) {
   EXPECT_TRUE(r.constraints[0].active);
 }
 
+// A value on its limit meets it within the relative tolerance, on either side of the limit, and
+// a miss larger than the tolerance is a miss. The quickstart's optimum lies on its build-rate
+// bound of 80 mm^2/s, and its verification simulated v h = 7.99999999409481e-05 m^2/s: that
+// meets the bound, as it did for the optimiser.
+TEST(Optimize, AValueOnItsLimitMeetsItWithinTheTolerance) {
+  const double limit = 80e-6;
+  EXPECT_TRUE(meets(7.99999999409481e-05, Relation::at_least, limit, 1e-6));
+  EXPECT_TRUE(meets(limit * (1 - 0.9e-6), Relation::at_least, limit, 1e-6));
+  EXPECT_FALSE(meets(limit * (1 - 1.1e-6), Relation::at_least, limit, 1e-6));
+  EXPECT_TRUE(meets(limit * (1 + 0.9e-6), Relation::at_most, limit, 1e-6));
+  EXPECT_FALSE(meets(limit * (1 + 1.1e-6), Relation::at_most, limit, 1e-6));
+  EXPECT_TRUE(meets(0.9e-6, Relation::at_most, 0.0, 1e-6)) << "a zero limit: slack of 1e-6";
+  EXPECT_FALSE(meets(1.1e-6, Relation::at_most, 0.0, 1e-6));
+  EXPECT_FALSE(meets(std::nan(""), Relation::at_most, 1.0, 1e-6)) << "no value meets nothing";
+}
+
 // An inactive constraint stays inactive: min x^2 + y^2 with x + y <= 1 is the origin.
 TEST(Optimize, InactiveConstraintIsReportedInactive) {
   const OptimisationResult r = optimise(SearchSpace::whole(square()), norm2, Sense::minimise,

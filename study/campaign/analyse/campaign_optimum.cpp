@@ -147,7 +147,10 @@ nlohmann::json verification_json(const AnalysisSettings& settings, const Respons
   for (const ResponseConstraint& c : settings.constraints) {
     const std::size_t k = response_index(c.response);
     const double value = spread(k).mean;
-    const bool satisfied = (!c.min || value >= *c.min) && (!c.max || value <= *c.max);
+    const double tolerance = settings.optimiser.tolerance;
+    const bool satisfied =
+        (!c.min || optimizer::meets(value, optimizer::Relation::at_least, *c.min, tolerance)) &&
+        (!c.max || optimizer::meets(value, optimizer::Relation::at_most, *c.max, tolerance));
     constraints.push_back({{"response", c.response},
                            {"simulated", number_or_null(value)},
                            {"min", c.min ? nlohmann::json(*c.min) : nlohmann::json()},
