@@ -10,6 +10,7 @@
 #include "config/consistency.hpp"
 #include "engine/laser/scan_path.hpp"
 #include "engine/process/process_spec.hpp"
+#include "reports/display_units.hpp"
 #include "simulation/plausibility.hpp"
 #include "simulation/process_config.hpp"
 
@@ -139,10 +140,9 @@ void locate_at_factor(const config::Config& c, const Plan& plan, config::Diagnos
 std::string point_values(const Plan& plan, int id) {
   std::string values;
   for (std::size_t f = 0; f < plan.factors.size(); ++f) {
-    const std::string& unit = plan.factors[f].unit;
-    values += fmt::format("{}{} = {:.4g}{}", values.empty() ? "" : ", ", plan.factors[f].key,
-                          plan.values(id - 1, static_cast<Eigen::Index>(f)),
-                          unit == "1" ? "" : " " + unit);
+    values += fmt::format("{}{} = {}", values.empty() ? "" : ", ", plan.factors[f].key,
+                          reports::quantity(plan.values(id - 1, static_cast<Eigen::Index>(f)),
+                                            plan.factors[f].unit, 4));
   }
   return values;
 }
