@@ -287,14 +287,24 @@ void add_better_point(const json& optimum, const std::string& objective, Answer&
                          shown(value, units.value(factor, std::string())));
   }
   const double p = number(b.at("p_value"));
+  const int id = b.at("id").get<int>();
+  const std::string mean = shown(b.at("mean"), unit);
+  const std::string verified = shown(b.at("verification_mean"), unit);
+  // A difference within the noise says the two are as good: the reader should see the run, but
+  // is not told to act on it. A significant one, or one that cannot be judged, is a warning.
+  if (std::isfinite(p) && !b.at("significant").get<bool>()) {
+    answer.statements.push_back(
+        {"already run",
+         fmt::format("point {} ({}) gave {} {} against the verified optimum's {} (one-sided p = "
+                     "{:.2g}: within the noise)",
+                     id, where, objective, mean, verified, p)});
+    return;
+  }
   answer.warnings.push_back(fmt::format(
-      "point {} already run ({}) is better than the verified optimum: {} {} against {} ({})",
-      b.at("id").get<int>(), where, objective, shown(b.at("mean"), unit),
-      shown(b.at("verification_mean"), unit),
-      std::isfinite(p)
-          ? fmt::format("one-sided p = {:.2g}: {}", p,
-                        b.at("significant").get<bool>() ? "significant" : "within the noise")
-          : "no replicates: its significance is unknown"));
+      "point {} already run ({}) is better than the verified optimum: {} {} against {} ({})", id,
+      where, objective, mean, verified,
+      std::isfinite(p) ? fmt::format("one-sided p = {:.2g}: significant", p)
+                       : "no replicates: its significance is unknown"));
 }
 
 }  // namespace

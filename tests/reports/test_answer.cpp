@@ -138,6 +138,16 @@ TEST(Answer, WarnsOfABoundAPoorFitNoiseAMisfitAndABetterPoint) {
                       "mm/s)"),
             std::string::npos);
   EXPECT_NE(statement(answer, "verification").find("2.6 sd below"), std::string::npos);
+
+  // Within the noise, the run is shown beside the answer and is no warning.
+  optimum["better_point_run"]["p_value"] = 0.47;
+  optimum["better_point_run"]["significant"] = false;
+  const Answer as_good = compose_answer(optimum);
+  for (const std::string& w : as_good.warnings) {
+    EXPECT_EQ(w.find("already run"), std::string::npos) << w;
+  }
+  EXPECT_NE(statement(as_good, "already run").find("one-sided p = 0.47: within the noise"),
+            std::string::npos);
 }
 
 TEST(Answer, WarnsWhenTheRecommendedSettingsBoilTheBed) {
