@@ -89,6 +89,7 @@ add_executable(dmls_tests
   cli/test_command_line.cpp
   simulation/test_mechanics_progress.cpp
   simulation/test_bed_structure.cpp
+  simulation/test_surface_estimate.cpp
 )
 add_subdirectory(optimizer)
 add_subdirectory(design)

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 
 #include "engine/io/snapshot_hdf5.hpp"
+#include "engine/thermal/enthalpy_curve.hpp"
 #include "simulation/process_config.hpp"
 
 namespace dmls::simulation {
@@ -32,7 +34,57 @@ double longest_duration(const engine::ProcessSpec& spec, const engine::StageSpec
       stage);
 }
 
+/// The absorbed energy per unit area under a scan line's centre after the whole hatch, J/m^2:
+/// the line profile g(y), the beam's intensity integrated along the line over its speed, summed
+/// over the lines at k h. gaussian (1/e^2 radius w): g(y) = eta P sqrt(2 / pi) / (w v)
+/// exp(-2 y^2 / w^2); tophat (radius R): g(y) = 2 eta P sqrt(R^2 - y^2) / (pi R^2 v). For a hatch
+/// well below the spot the sum is the hatched area's mean eta P / (v h); for a hatch beyond it,
+/// the single line's centre.
+double line_centre_fluence(const engine::LaserSpec& laser) {
+  const double radius = 0.5 * laser.spot_diameter;
+  const double absorbed = laser.absorptivity * laser.power;
+  const double speed = laser.scan.speed;
+  const bool gaussian = laser.source == engine::SourceKind::gaussian;
+  const double reach = gaussian ? 4.0 * radius : radius;  // e^-32 of the centre beyond 4 w
+  const auto line = [&](double y) {
+    if (gaussian) {
+      return absorbed * std::sqrt(2.0 / std::numbers::pi) / (radius * speed) *
+             std::exp(-2.0 * y * y / (radius * radius));
+    }
+    return std::abs(y) >= radius ? 0.0
+                                 : 2.0 * absorbed * std::sqrt(radius * radius - y * y) /
+                                       (std::numbers::pi * radius * radius * speed);
+  };
+  double fluence = line(0.0);
+  for (double y = laser.scan.hatch; y < reach; y += laser.scan.hatch) fluence += 2.0 * line(y);
+  return fluence;
+}
+
+/// The specific enthalpy a surface particle under a line centre takes up from one layer's scan,
+/// J/kg (see surface_temperature_estimate).
+double surface_enthalpy(const engine::ProcessSpec& spec, const engine::LaserSpec& laser) {
+  const engine::Material& material = spec.materials.at(spec.powder.material);
+  const double diameter =
+      std::cbrt(6.0 * spec.powder.sizes.value().mean_volume() / std::numbers::pi);
+  return 1.5 * line_centre_fluence(laser) / (material.density * diameter);
+}
+
+/// The share of the laser's power that brings the surface particles to `temperature`.
+double surface_power_share(const engine::ProcessSpec& spec, const engine::LaserSpec& laser,
+                           double temperature) {
+  const engine::EnthalpyCurve curve(spec.materials.at(spec.powder.material));
+  return (curve.enthalpy(temperature) - curve.enthalpy(spec.powder.initial_temperature)) /
+         surface_enthalpy(spec, laser);
+}
+
 }  // namespace
+
+double surface_temperature_estimate(const engine::ProcessSpec& spec,
+                                    const engine::LaserSpec& laser) {
+  const engine::EnthalpyCurve curve(spec.materials.at(spec.powder.material));
+  return curve.temperature(curve.enthalpy(spec.powder.initial_temperature) +
+                           surface_enthalpy(spec, laser));
+}
 
 double snapshot_bytes(const engine::ProcessSpec& spec) {
   double snapshots = 0.0;
@@ -63,17 +115,28 @@ std::vector<config::Diagnostic> plausibility_warnings(const config::Config& c,
                         "whatever the power, so more power changes little",
                         field.max_temperature, 100.0 * capped, laser->spot_diameter * 1e6)));
       }
+      break;  // the field imposes temperatures, capped: no boiling to foresee
     }
-    const double density = laser->absorptivity * laser->power /
-                           (laser->scan.speed * laser->scan.hatch * spec.bed.layer_thickness);
-    if (density < kLowestEnergyDensity || density > kHighestEnergyDensity) {
+    const double initial = spec.powder.initial_temperature;
+    const double surface = surface_temperature_estimate(spec, *laser);
+    const engine::Material& material = spec.materials.at(spec.powder.material);
+    if (surface > material.boiling_point) {
       out.push_back(config::diagnostic_at(
           c, "laser.power",
-          fmt::format("the absorbed energy density eta P / (v h t) is {:.3g} J/mm^3, far {} the "
-                      "process window of laser powder-bed fusion (about 15-70 J/mm^3 absorbed; "
-                      "warned below {:g} and above {:g})",
-                      density * 1e-9, density < kLowestEnergyDensity ? "below" : "above",
-                      kLowestEnergyDensity * 1e-9, kHighestEnergyDensity * 1e-9)));
+          fmt::format(
+              "the surface particles under the scan lines would reach about {:.0f} K, past the "
+              "boiling point "
+              "({:.0f} K): the model has no evaporation, so their temperatures and the "
+              "responses that follow from them would not be physical; about {:.3g} W "
+              "or less stays below it at this speed and hatch",
+              surface, material.boiling_point,
+              laser->power * surface_power_share(spec, *laser, material.boiling_point))));
+    } else if (surface - initial < kBarelyWarmed) {
+      out.push_back(config::diagnostic_at(
+          c, "laser.power",
+          fmt::format("the surface particles would warm by about {:.2g} K only: the laser barely "
+                      "heats the bed (is the power's or the speed's unit right?)",
+                      surface - initial)));
     }
     break;  // every layer's laser stage has the same settings
   }

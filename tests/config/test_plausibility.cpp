@@ -1,9 +1,15 @@
-// Plausibility warnings (issue 26): physics the model would clamp silently, energy densities far
-// outside a laser process, and the snapshot volume, each located at the key to change.
+// Plausibility warnings (issue 26): physics the model would clamp silently or cannot represent
+// (a surface beam that boils the powder), a laser that barely heats, and the snapshot volume, each
+// located at the key to change.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "campaign/plan/study_schema.hpp"
@@ -34,7 +40,74 @@ bool mentions(const std::vector<config::Diagnostic>& warnings, const std::string
 
 TEST(Plausibility, TheReferenceCaseDrawsNoWarning) {
   EXPECT_TRUE(warnings_of("[laser]\nsource = \"rosenthal\"\n").empty());
-  EXPECT_TRUE(warnings_of("[laser]\nsource = \"gaussian\"\nabsorptivity = 0.35\n").empty());
+  EXPECT_TRUE(warnings_of("[laser]\nsource = \"gaussian\"\nabsorptivity = 0.35\n"
+                          "power = \"25 W\"\nspeed = \"1000 mm/s\"\nhatch = \"0.08 mm\"\n")
+                  .empty());
+}
+
+// The estimate is the energy under a line centre kept in a particle's volume behind its projected
+// area: h(T) - h(T0) = 1.5 F / (rho d). For a hatch far below the spot the lines' sum F is the
+// hatched area's mean eta P / (v h) (the Poisson sum of the gaussian differs by e^-(pi w / h)^2 /
+// 2); for a hatch far beyond it, one line's centre: eta P sqrt(2 / pi) / (w v) for the gaussian, 2
+// eta P / (pi R v) for the tophat. With a constant heat capacity and no latent heat the temperature
+// is T0 + 1.5 F / (rho c d); latent heat lowers it by L / c once past the liquidus.
+TEST(Plausibility, TheSurfaceEstimateIsTheFluenceKeptInAParticle) {
+  const auto input = [](const std::string& source, const std::string& hatch,
+                        const std::string& latent_heat) {
+    return fmt::format(
+        "[material]\nlatent_heat = \"{}\"\n[laser]\nsource = \"{}\"\nabsorptivity = 0.35\n"
+        "power = \"40 W\"\nspeed = \"900 mm/s\"\nhatch = \"{}\"\nspot_diameter = \"100 um\"\n"
+        "[powder]\ndiameter = \"30 um\"\n",
+        latent_heat, source, hatch);
+  };
+  const auto estimate = [](const std::string& text) {
+    const engine::ProcessSpec spec = process_setup(parse(text)).spec;
+    for (const engine::StageSpec& stage : spec.stages) {
+      if (const auto* laser = std::get_if<engine::LaserSpec>(&stage)) {
+        return surface_temperature_estimate(spec, *laser);
+      }
+    }
+    throw std::logic_error("no laser stage");
+  };
+  const engine::ProcessSpec spec = process_setup(parse(input("gaussian", "5 um", "0 J/kg"))).spec;
+  const engine::Material& steel = spec.materials.at(0);
+  ASSERT_TRUE(steel.heat_capacity_table.empty());
+  const double initial = spec.powder.initial_temperature;
+  const double absorbed = 0.35 * 40.0;
+  const double per_fluence = 1.5 / (steel.density * 30e-6 * steel.heat_capacity);  // K m^2 / J
+  const double mean = absorbed / (0.9 * 5e-6);
+  EXPECT_NEAR(estimate(input("gaussian", "5 um", "0 J/kg")), initial + per_fluence * mean,
+              1e-9 * per_fluence * mean);
+  const double gaussian_line = absorbed * std::sqrt(2.0 / std::numbers::pi) / (50e-6 * 0.9);
+  EXPECT_NEAR(estimate(input("gaussian", "1 mm", "0 J/kg")), initial + per_fluence * gaussian_line,
+              1e-9 * per_fluence * gaussian_line);
+  const double tophat_line = 2.0 * absorbed / (std::numbers::pi * 50e-6 * 0.9);
+  EXPECT_NEAR(estimate(input("tophat", "1 mm", "0 J/kg")), initial + per_fluence * tophat_line,
+              1e-9 * per_fluence * tophat_line);
+  // Neighbouring lines add to a line's centre: a hatch of the spot radius gets more than one line.
+  EXPECT_GT(estimate(input("gaussian", "50 um", "0 J/kg")),
+            estimate(input("gaussian", "1 mm", "0 J/kg")) + 100.0);
+  EXPECT_NEAR(estimate(input("gaussian", "1 mm", "270 kJ/kg")),
+              initial + per_fluence * gaussian_line - 270e3 / steel.heat_capacity,
+              1e-9 * per_fluence * gaussian_line);
+}
+
+// A gaussian beam at the schema's 300 W, 800 mm/s and 0.1 mm puts some 18,000 K into the top
+// particles (the quickstart's former design box boiled at every point): named at the
+// power, with the power that stays below the boiling point.
+TEST(Plausibility, ASurfaceBeamThatWouldBoilThePowderIsNamedAtThePower) {
+  const std::vector<config::Diagnostic> w =
+      warnings_of("[laser]\nsource = \"gaussian\"\nabsorptivity = 0.35\n");
+  ASSERT_TRUE(mentions(w, "laser.power", "past the boiling point (3134 K)")) << w.size();
+  // The power it names is where the estimate reaches the boiling point.
+  const std::string& message = w.front().message;
+  const std::size_t at = message.find("about ", message.find("be physical"));
+  ASSERT_NE(at, std::string::npos) << message;
+  const double limit = std::stod(message.substr(at + 6));
+  const std::string at_limit = "[laser]\nsource = \"gaussian\"\nabsorptivity = 0.35\npower = \"";
+  EXPECT_TRUE(mentions(warnings_of(at_limit + fmt::format("{} W\"\n", 1.01 * limit)), "laser.power",
+                       "boiling point"));
+  EXPECT_TRUE(warnings_of(at_limit + fmt::format("{} W\"\n", 0.99 * limit)).empty());
 }
 
 TEST(Plausibility, ARosenthalFieldCappedOverMostOfItsSpotIsNamedAtThePower) {
@@ -42,11 +115,11 @@ TEST(Plausibility, ARosenthalFieldCappedOverMostOfItsSpotIsNamedAtThePower) {
       warnings_of("[laser]\nsource = \"rosenthal\"\npower = \"1e6 W\"\n");
   ASSERT_TRUE(mentions(w, "laser.power", "reaches its cap"));
   EXPECT_EQ(w.front().where.line, 3);
-  // A surface source is not capped: only the energy density is out of the window there.
+  // A surface source is not capped: it boils the powder instead.
   const std::vector<config::Diagnostic> surface =
       warnings_of("[laser]\nsource = \"gaussian\"\npower = \"1e6 W\"\n");
   EXPECT_FALSE(mentions(surface, "laser.power", "reaches its cap"));
-  EXPECT_TRUE(mentions(surface, "laser.power", "far above the process window"));
+  EXPECT_TRUE(mentions(surface, "laser.power", "past the boiling point"));
 }
 
 TEST(Plausibility, CappedFractionGrowsWithPowerTowardsTheWholeSpot) {
@@ -63,9 +136,9 @@ TEST(Plausibility, CappedFractionGrowsWithPowerTowardsTheWholeSpot) {
   EXPECT_LE(huge, 1.0);
 }
 
-TEST(Plausibility, EnergyDensitiesFarBelowTheWindowAreNamed) {
-  EXPECT_TRUE(mentions(warnings_of("[laser]\nsource = \"gaussian\"\npower = \"0.1 W\"\n"),
-                       "laser.power", "far below the process window"));
+TEST(Plausibility, ALaserThatBarelyWarmsTheSurfaceIsNamed) {
+  EXPECT_TRUE(mentions(warnings_of("[laser]\nsource = \"gaussian\"\npower = \"0.01 W\"\n"),
+                       "laser.power", "barely heats the bed"));
 }
 
 TEST(Plausibility, SnapshotVolumeIsWarnedAboutAndRefusedAboveItsLimit) {
