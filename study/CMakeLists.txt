@@ -13,6 +13,7 @@ add_library(dmls_study STATIC
   campaign/analyse/campaign_optimum.cpp
   campaign/execute/campaign_jobs.cpp
   campaign/plan/campaign_plan.cpp
+  campaign/plan/campaign_settings.cpp
   campaign/execute/campaign_cost.cpp
   campaign/campaign_runner.cpp
   campaign/store/campaign_store.cpp

@@ -59,6 +59,7 @@ add_executable(dmls_input_store_tests
   config/test_process_words.cpp
   config/test_source_keys.cpp
   campaign/test_campaign_store.cpp
+  campaign/test_campaign_settings.cpp
 )
 target_link_libraries(dmls_input_store_tests PRIVATE dmls_study dmls_test_options)
 target_include_directories(dmls_input_store_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

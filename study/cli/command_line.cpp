@@ -28,6 +28,7 @@
 #include "campaign/execute/slurm_script.hpp"
 #include "campaign/execute/threaded_executor.hpp"
 #include "campaign/plan/campaign_plan.hpp"
+#include "campaign/plan/campaign_settings.hpp"
 #include "campaign/plan/design_checks.hpp"
 #include "campaign/plan/study_schema.hpp"
 #include "campaign/store/store_merge.hpp"
@@ -235,12 +236,9 @@ void log_to_file(const std::filesystem::path& directory) {
   }
 }
 
-/// The campaign's store: -o, else out/<campaign name>.
+/// The campaign's store: -o, else output.directory, else out/<campaign name>.
 std::filesystem::path campaign_directory(const Arguments& args, const config::Config& config) {
-  if (!args.output.empty()) return args.output;
-  return std::filesystem::path("out") /
-         config.optional_text("campaign.name")
-             .value_or(std::filesystem::path(args.input).stem().string());
+  return campaign::campaign_settings(config).store(args.output);
 }
 
 /// How a campaign meets SIGINT and SIGTERM once its input is accepted.

@@ -507,7 +507,8 @@ std::vector<KeySpec> time_and_output_keys() {
       key("output.directory")
           .path()
           .optional()
-          .doc("output directory; `-o` overrides it; unset: out/<input file name>"),
+          .doc("output directory, relative to the input file; `-o` overrides it; unset: "
+               "out/<campaign.name> for a campaign, out/<input file name> for a simulation"),
       key("output.snapshot_interval")
           .quantity("s")
           .positive()

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "campaign/plan/campaign_settings.hpp"
 #include "campaign/plan/method_options.hpp"
 #include "config/name_list.hpp"
 #include "optimizer/nlopt_support.hpp"
@@ -105,7 +106,7 @@ AnalysisSettings read_analysis_settings(const Config& config,
   settings.optimiser.global_algorithm = config.optional_text("optimize.algorithm").value_or("");
   settings.optimiser.local_algorithm =
       config.optional_text("optimize.local_algorithm").value_or("");
-  settings.optimiser.seed = static_cast<unsigned long>(config.integer("campaign.seed"));
+  settings.optimiser.seed = static_cast<unsigned long>(campaign_settings(config).seed);
   settings.rounds = static_cast<int>(config.integer("optimize.rounds"));
   settings.batch = static_cast<int>(config.integer("optimize.batch"));
   settings.failure_radius = config.real("optimize.failure_radius");

@@ -12,6 +12,7 @@
 #include "campaign/analyse/refinement.hpp"
 #include "campaign/analyse/sensitivity_tables.hpp"
 #include "campaign/analyse/surrogate_tables.hpp"
+#include "campaign/plan/campaign_settings.hpp"
 #include "campaign/plan/responses.hpp"
 #include "optimizer/optimum_interval.hpp"
 #include "reports/analysis_files.hpp"
@@ -173,7 +174,7 @@ void analyse_campaign(const config::Config& config, const AnalysisSettings& sett
     store.remove_file(reports::analysis_file({}, "pareto.csv"));
   }
   const SensitivityTables tables =
-      sensitivity_tables(fits, static_cast<unsigned long>(config.integer("campaign.seed")));
+      sensitivity_tables(fits, static_cast<unsigned long>(campaign_settings(config).seed));
   write_analysis_file(store, "sensitivity.csv", csv_text(tables.indices));
   write_analysis_file(store, "main_effects.csv", csv_text(tables.main_effects));
   for (const SurrogateTable& t : surrogate_tables(fits, tables.total_indices, held, constraints)) {

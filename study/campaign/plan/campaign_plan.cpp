@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "campaign/plan/campaign_settings.hpp"
 #include "campaign/plan/method_options.hpp"
 #include "campaign/plan/responses.hpp"
 #include "config/input_file.hpp"
@@ -121,7 +122,7 @@ Eigen::MatrixXd factor_values(const std::vector<Factor>& factors, const Eigen::M
 DesignRequest design_request(const Config& c) {
   DesignRequest request{design::find_design_method(c.text("design.method")),
                         static_cast<int>(c.integer("design.samples")),
-                        static_cast<std::uint64_t>(c.integer("campaign.seed")),
+                        campaign_settings(c).seed,
                         {}};
   if (request.method != nullptr) request.options = design_options(c, *request.method);
   request.options.max_points = static_cast<long long>(config::kMaximumDesignPoints);
@@ -130,8 +131,7 @@ DesignRequest design_request(const Config& c) {
 
 Plan make_plan(const Config& c) {
   Plan plan;
-  plan.name = c.optional_text("campaign.name")
-                  .value_or(std::filesystem::path(c.source_file()).stem().string());
+  plan.name = campaign_settings(c).name;
   plan.method = c.text("design.method");
   plan.factors = read_factors(c);
   const DesignRequest request = design_request(c);

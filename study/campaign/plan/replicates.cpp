@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "campaign/plan/campaign_settings.hpp"
+
 namespace dmls::campaign {
 
 namespace {
@@ -29,7 +31,7 @@ ReplicateSettings read_replicates(const config::Config& c) {
   s.count = static_cast<int>(c.integer("campaign.replicates"));
   const std::string& placement = c.text("campaign.scan_placement");
   s.random_placement = placement == "random" || (placement == "auto" && s.count > 1);
-  s.seed = static_cast<std::uint64_t>(c.integer("campaign.seed"));
+  s.seed = campaign_settings(c).seed;
   return s;
 }
 

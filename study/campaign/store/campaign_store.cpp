@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "campaign/plan/campaign_settings.hpp"
 #include "campaign/plan/replicates.hpp"
 #include "campaign/plan/response_selection.hpp"
 #include "campaign/plan/responses.hpp"
@@ -93,12 +94,13 @@ json added_json(const Plan& plan) {
 /// read it here and never interpret the campaign file themselves.
 json intent_json(const config::Config& config) {
   const std::optional<std::string> objective = config.optional_text("optimize.objective");
-  return {{"description", config.optional_text("campaign.description").value_or("")},
+  const CampaignSettings campaign = campaign_settings(config);
+  return {{"description", campaign.description},
           {"objective", objective ? json(*objective) : json(nullptr)},
           {"sense", config.text("optimize.sense")},
-          {"html", config.flag("report.html")},
-          {"plots", config.flag("report.plots")},
-          {"paraview", config.flag("report.paraview")}};
+          {"html", campaign.report.html},
+          {"plots", campaign.report.plots},
+          {"paraview", campaign.report.paraview}};
 }
 
 json manifest(const Plan& plan, const config::Config& config) {

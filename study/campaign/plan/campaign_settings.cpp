@@ -1,0 +1,23 @@
+#include "campaign/plan/campaign_settings.hpp"
+
+namespace dmls::campaign {
+
+std::filesystem::path CampaignSettings::store(const std::filesystem::path& command_line) const {
+  if (!command_line.empty()) return command_line;
+  if (directory) return *directory;
+  return std::filesystem::path("out") / name;
+}
+
+CampaignSettings campaign_settings(const config::Config& config) {
+  CampaignSettings s;
+  s.name = config.optional_text("campaign.name")
+               .value_or(std::filesystem::path(config.source_file()).stem().string());
+  s.description = config.optional_text("campaign.description").value_or("");
+  s.seed = static_cast<std::uint64_t>(config.integer("campaign.seed"));
+  s.report = {config.flag("report.html"), config.flag("report.plots"),
+              config.flag("report.paraview")};
+  if (const auto directory = config.optional_text("output.directory")) s.directory = *directory;
+  return s;
+}
+
+}  // namespace dmls::campaign
