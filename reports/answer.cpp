@@ -216,6 +216,23 @@ void add_model(const json& optimum, const std::string& objective, Answer& answer
   }
 }
 
+/// " (past the largest value it can take, 1)" when a predicted `value` of the objective lies
+/// outside the range optimum.json gives it (a fraction above 1): the surrogate's extrapolation,
+/// said rather than clipped. Empty inside it, and for records without a range.
+std::string past_range(double value, const json& optimum) {
+  const json& objective = optimum.at("objective_response");
+  if (!objective.contains("range")) return "";
+  const std::string unit = objective.value("unit", std::string());
+  const json& bounds = objective.at("range");
+  if (!bounds.at(0).is_null() && value < bounds.at(0).get<double>()) {
+    return " (past the smallest value it can take, " + shown(bounds.at(0), unit) + ")";
+  }
+  if (!bounds.at(1).is_null() && value > bounds.at(1).get<double>()) {
+    return " (past the largest value it can take, " + shown(bounds.at(1), unit) + ")";
+  }
+  return "";
+}
+
 /// What the second goal costs (optimum.json `trade_off`): the front's two ends and where the
 /// recommended settings sit between them.
 void add_trade_off(const json& optimum, const std::string& objective, Answer& answer) {
@@ -235,11 +252,13 @@ void add_trade_off(const json& optimum, const std::string& objective, Answer& an
   answer.statements.push_back(
       {"trade-off",
        fmt::format("along the front of {} points (tables/pareto.csv), {} from {} to {} goes with "
-                   "{} from {} to {}; the recommended settings give {} {}",
+                   "{} from {}{} to {}{}; the recommended settings give {} {}",
                    front.size(), name, shown(first.at("trade_off"), unit),
                    shown(last.at("trade_off"), unit), objective,
                    shown(first.at("objective"), objective_unit),
-                   shown(last.at("objective"), objective_unit), name, shown(at_optimum, unit))});
+                   past_range(first.at("objective"), optimum),
+                   shown(last.at("objective"), objective_unit),
+                   past_range(last.at("objective"), optimum), name, shown(at_optimum, unit))});
   // A front point within one run's noise of the optimum's objective is as good as far as the
   // campaign can tell; one with a clearly better trade-off is worth saying.
   const json& predicted = optimum.at("predicted").at(objective);
@@ -350,10 +369,10 @@ Answer compose_answer(const json& optimum) {
   const json& predicted = optimum.at("predicted").at(name);
   const double mean = predicted.at("mean"), sd = predicted.at("sd");
   answer.statements.push_back(
-      {"predicted " + name,
-       fmt::format("{} (the surrogate's {}; 95 % interval of one run {})", shown(mean, unit),
-                   objective.at("sense") == "maximize" ? "maximum" : "minimum",
-                   range(mean - kZ95 * sd, mean + kZ95 * sd, unit))});
+      {"predicted " + name, fmt::format("{}{} (the surrogate's {}; 95 % interval of one run {})",
+                                        shown(mean, unit), past_range(mean, optimum),
+                                        objective.at("sense") == "maximize" ? "maximum" : "minimum",
+                                        range(mean - kZ95 * sd, mean + kZ95 * sd, unit))});
   if (!optimum.at("feasible").get<bool>()) {
     answer.warnings.push_back(
         "the constraints cannot all be met: the settings are the least infeasible found");

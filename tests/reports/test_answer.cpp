@@ -224,6 +224,25 @@ TEST(Answer, StatesTheTradeOffAndAFasterSettingWithinTheNoise) {
             "optimum's");
 }
 
+// A fraction predicted above 1 is the surrogate's extrapolation: the answer shows the prediction
+// and says it lies past what the response can take (optimum.json's objective range), rather than
+// clipping it; a record without the range (written before 2026-12-24) gets no note.
+TEST(Answer, SaysWhenAPredictionLiesPastWhatTheResponseCanTake) {
+  json optimum = with_trade_off(0.153);
+  optimum["trade_off"]["front"][0]["objective"] = 1.04;
+  EXPECT_EQ(statement(compose_answer(optimum), "trade-off").find("past"), std::string::npos);
+  optimum["objective_response"]["range"] = {0.0, 1.0};
+  EXPECT_NE(statement(compose_answer(optimum), "trade-off")
+                .find("from 1.04 (past the largest value it can take, 1) to 0.0568;"),
+            std::string::npos);
+  EXPECT_EQ(statement(compose_answer(optimum), "predicted sintering_window_fraction").find("past"),
+            std::string::npos);
+  optimum["predicted"]["sintering_window_fraction"]["mean"] = -0.02;
+  EXPECT_NE(statement(compose_answer(optimum), "predicted sintering_window_fraction")
+                .find("-0.02 (past the smallest value it can take, 0)"),
+            std::string::npos);
+}
+
 TEST(Answer, OffersNoAlternativeBeyondTheNoise) {
   // The second point now costs more than one run's sd; the first is within it, but its build
   // rate (130 against 125 mm^2/s) is still better by more than a percent: it is offered.

@@ -246,7 +246,12 @@ nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings
   record["objective_response"] = {
       {"name", *settings.objective},
       {"sense", settings.sense == optimizer::Sense::minimise ? "minimize" : "maximize"},
-      {"unit", find_response(*settings.objective)->unit}};
+      {"unit", find_response(*settings.objective)->unit},
+      {"range",
+       {find_response(*settings.objective)->minimum,
+        std::isfinite(find_response(*settings.objective)->maximum)
+            ? nlohmann::json(find_response(*settings.objective)->maximum)
+            : nlohmann::json()}}};
   for (const Factor& f : plan.factors) record["units"][f.key] = f.unit;
   nlohmann::json on_bound = nlohmann::json::array();
   for (const optimizer::VariableResult& v : optimum.variables) {
