@@ -161,7 +161,7 @@ class Run {
                  pending.size());
     const bool analyse = analysis_.enabled && !options_.points;
     for (const config::Diagnostic& w : design_warnings(config_, plan_)) {
-      spdlog::warn("{}", w.format("warning"));
+      spdlog::warn("{}", w.located());
     }
     make_beds(pending);
     run_points(pending);

@@ -7,12 +7,27 @@
 
 namespace dmls::config {
 
-std::string Diagnostic::format(const char* severity) const {
+namespace {
+
+std::string place_of(const Location& where) {
   std::string place = where.file;
   if (where.line > 0) place += fmt::format(":{}", where.line);
   if (where.line > 0 && where.column > 0) place += fmt::format(":{}", where.column);
+  return place;
+}
+
+}  // namespace
+
+std::string Diagnostic::format(const char* severity) const {
+  const std::string place = place_of(where);
   if (key.empty()) return fmt::format("{}: {}: {}", place, severity, message);
   return fmt::format("{}: {}: {}: {}", place, severity, key, message);
+}
+
+std::string Diagnostic::located() const {
+  const std::string place = place_of(where);
+  if (key.empty()) return fmt::format("{}: {}", place, message);
+  return fmt::format("{}: {}: {}", place, key, message);
 }
 
 namespace {

@@ -23,6 +23,9 @@ struct Diagnostic {
   /// "case.toml:12:3: error: laser.pwer: unknown key; did you mean laser.power?" (or
   /// "warning:" for an input that is accepted but likely not what was meant).
   std::string format(const char* severity = "error") const;
+  /// "case.toml:12:3: laser.power: ..." without the severity, for a log line whose level says
+  /// it ("warning: case.toml:12:3: ...", not "warning: case.toml:12:3: warning: ...").
+  std::string located() const;
 };
 
 /// Thrown when an input is rejected; carries every problem found, in file order.

@@ -100,8 +100,8 @@ SimulationResult run_simulation(const config::Config& config,
   progress(setup.time_step.message);
   std::vector<std::string> implausible;
   for (const config::Diagnostic& w : plausibility_warnings(config, setup.spec)) {
-    implausible.push_back(w.format("warning"));
-    progress(implausible.back());
+    implausible.push_back(w.located());
+    progress(w.format("warning"));
   }
   std::filesystem::create_directories(directory);
   Observer observer(directory, setup.spec, progress);
