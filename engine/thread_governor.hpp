@@ -23,20 +23,31 @@ namespace dmls::engine {
 /// a switch starts over. A process keeps one governor over its stages (DemSystem::set_governor), so
 /// the waits carry over.
 ///
+/// What the timings cannot see before a probe has run is measured too: while the steps run on one
+/// thread, the other programs' runnable tasks (runnable_others, from the kernel's count) are
+/// averaged over the last kLoadMemory seconds, and a probe of the team is skipped, as if lost, when
+/// they hold on average at least kBusyShare of every core the team would add — a team probe there
+/// is lost before it starts, at 0.5-0.8 of one thread's rate (docs/performance.md). A run that
+/// starts on such a machine starts on one thread. Where the count is not available it reads 0, and
+/// the timings alone decide, as before.
+///
 /// The engine's results do not depend on the thread count (each particle sums its contacts in a
 /// fixed order), so the governor changes how long a run takes and nothing else.
 class ThreadGovernor {
  public:
-  /// `most`: the team size a run may use (omp_get_max_threads() when the run starts).
-  explicit ThreadGovernor(int most);
+  /// `most`: the team size a run may use (omp_get_max_threads() when the run starts);
+  /// `others`: the other programs' runnable tasks then (runnable_others), which start it on one
+  /// thread when they hold the cores the team would add.
+  explicit ThreadGovernor(int most, double others = 0.0);
 
   /// The threads the next chunk runs on, and how many steps it should take: about kChunkSeconds
   /// at the rate last measured on those threads (at least kFewestSteps).
   int threads() const { return probing_ ? other() : choice_; }
   std::int64_t chunk_steps() const;
 
-  /// The last chunk ran `steps` steps in `seconds` on threads().
-  void record(std::int64_t steps, double seconds);
+  /// The last chunk ran `steps` steps in `seconds` on threads(), while `others` tasks of other
+  /// programs were runnable (runnable_others; only read while on one thread).
+  void record(std::int64_t steps, double seconds, double others = 0.0);
 
   /// The choice most steps run on now, and the team size it was made for.
   int choice() const { return choice_; }
@@ -51,6 +62,12 @@ class ThreadGovernor {
   /// probe's mean over kProbeSeconds scatters by 1-2 % on a quiet machine.
   static constexpr double kMarginToOne = 1.03;
   static constexpr double kMarginToTeam = 1.1;
+  /// Other programs' runnable tasks per core the team would add, on average, above which the
+  /// team is not probed: half a core each leaves the team's threads waiting for descheduled
+  /// partners at every barrier.
+  static constexpr double kBusyShare = 0.5;
+  /// The time constant of the load's running mean, s of steps.
+  static constexpr double kLoadMemory = 1.0;
 
  private:
   /// Steps and seconds accumulated over a phase (the choice's since the last probe, or a probe).
@@ -60,6 +77,7 @@ class ThreadGovernor {
     double rate() const { return seconds > 0.0 ? steps / seconds : 0.0; }
   };
   int other() const { return choice_ == most_ ? 1 : most_; }
+  bool busy(double others) const { return others >= kBusyShare * (most_ - 1); }
 
   int most_;
   int choice_;
@@ -68,7 +86,8 @@ class ThreadGovernor {
   /// machine loses little before its first choice, and a quiet one pays one short probe.
   double wait_ = kProbeSeconds;
   Tally phase_;
-  double choice_rate_ = 0.0;          ///< steps per second, the choice's over its last phase
+  double choice_rate_ = 0.0;  ///< steps per second, the choice's over its last phase
+  double others_ = 0.0;       ///< running mean of the other programs' runnable tasks, on one thread
   double last_rate_[2] = {0.0, 0.0};  ///< the latest chunk's on one thread [0] and on the team [1]
 };
 
@@ -80,5 +99,26 @@ class ThreadGovernor {
 /// runs the steps as they are.
 void run_governed(ThreadGovernor& governor, std::int64_t steps, bool timed,
                   const std::function<void(std::int64_t)>& run);
+
+/// Runs what lies outside a governed loop — a stage's setup: its contacts, its stable step — on
+/// the threads the governor would choose: its choice once it has one, else one thread when the
+/// machine is busy now (runnable_others), so that a busy machine's team does not collapse there
+/// either. end() (or the destructor) gives the caller's thread count back, before run_governed,
+/// which governs the whole team.
+class SetupThreads {
+ public:
+  explicit SetupThreads(const ThreadGovernor& governor);
+  SetupThreads(const SetupThreads&) = delete;
+  SetupThreads& operator=(const SetupThreads&) = delete;
+  ~SetupThreads() { end(); }
+  void end();
+
+ private:
+  int restore_ = 0;  ///< the caller's count, while another is set
+};
+
+/// The tasks of other programs runnable on the machine now: the kernel's count of running tasks
+/// (procs_running in /proc/stat) less the calling thread; 0 where there is no such count.
+double runnable_others();
 
 }  // namespace dmls::engine

@@ -108,6 +108,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const ScanPath path(scan);
   observer_->scan_path(position_.layer, path);
   const bool surface = s.source != SourceKind::rosenthal;
+  SetupThreads setup(thermal_governor_);
   FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), surface);
   const double cap = std::min(
       s.beam_travel * 0.5 * s.spot_diameter / scan.speed,
@@ -129,6 +130,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const double dt = path.duration() / static_cast<double>(steps);
   const double sub = dt / step.substeps;
   std::int64_t n = 0;
+  setup.end();
   run_governed(thermal_governor_, steps, governed(particles_), [&](std::int64_t chunk) {
     for (const std::int64_t end = n + chunk; n < end; ++n) {
       for (int k = 0; k < step.substeps; ++k) {
@@ -167,6 +169,7 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
 }
 
 void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
+  SetupThreads setup(thermal_governor_);
   FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), false);
   const double cap =
       std::isfinite(spec_.sample_interval) ? spec_.sample_interval : s.duration / 200.0;
@@ -178,6 +181,7 @@ void ProcessRun::hold(const HoldSpec& s, StageReport& report) {
   const std::int64_t steps = step_count(s.duration, step.step);
   const double dt = s.duration / static_cast<double>(steps);
   std::int64_t n = 0;
+  setup.end();
   run_governed(thermal_governor_, steps, governed(particles_), [&](std::int64_t chunk) {
     for (const std::int64_t end = n + chunk; n < end; ++n) {
       for (int k = 0; k < step.substeps; ++k) {

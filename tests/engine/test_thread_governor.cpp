@@ -17,16 +17,16 @@ struct Spent {
 };
 
 /// Runs chunks for `seconds` of run time whose time per step is `seconds_per_step(threads,
-/// chunk)`; returns where the time went.
+/// chunk)`, with `others` tasks of other programs runnable; returns where the time went.
 Spent run_for(ThreadGovernor& governor, double seconds,
-              const std::function<double(int, int)>& seconds_per_step) {
+              const std::function<double(int, int)>& seconds_per_step, double others = 0.0) {
   Spent spent;
   for (int chunk = 0; spent.single + spent.team < seconds; ++chunk) {
     const int threads = governor.threads();
     const std::int64_t steps = governor.chunk_steps();
     const double taken = static_cast<double>(steps) * seconds_per_step(threads, chunk);
     (threads == 1 ? spent.single : spent.team) += taken;
-    governor.record(steps, taken);
+    governor.record(steps, taken, others);
   }
   return spent;
 }
@@ -92,6 +92,26 @@ TEST(ThreadGovernor, ATeamAFewPerCentSlowerThanOneThreadIsLeft) {
   ThreadGovernor governor(2);
   run_for(governor, 20.0, [](int threads, int) { return threads == 2 ? 1.05e-3 : 1e-3; });
   EXPECT_EQ(governor.choice(), 1);
+}
+
+// With the other programs' runnable tasks counted, a busy machine costs no team probe at all: a
+// run that starts with two other tasks on two cores starts on one thread and stays there while
+// they run, and the team is back at the first probe once they have gone.
+TEST(ThreadGovernor, AMachineBusyByTheKernelsCountIsNotProbedWithTheTeam) {
+  ThreadGovernor governor(2, 2.0);
+  EXPECT_EQ(governor.threads(), 1) << "two other tasks on two cores: start on one thread";
+  const Spent loaded = run_for(governor, 60.0, busy, 2.0);
+  EXPECT_EQ(loaded.team, 0.0) << "no probe of the team while the cores are taken";
+  EXPECT_EQ(governor.choice(), 1);
+  run_for(governor, ThreadGovernor::kLongestWait + 1.0, quiet, 0.0);
+  EXPECT_EQ(governor.choice(), 2) << "the load has gone: the team wins its probe";
+  // Less than half a core taken on average: the team is probed, and its timing decides.
+  ThreadGovernor light(2, 0.4);
+  EXPECT_EQ(light.threads(), 2);
+  run_for(light, 20.0, busy, 0.4);
+  EXPECT_EQ(light.choice(), 1);
+  const Spent probed = run_for(light, 40.0, busy, 0.4);
+  EXPECT_GT(probed.team, 0.0);
 }
 
 TEST(ThreadGovernor, ChunksLastAboutTheirTimeAndOneThreadIsNeverGoverned) {
