@@ -220,4 +220,8 @@ double SizeDistribution::mean_volume() const {
   return std::visit(of_kind, kind_);
 }
 
+double SizeDistribution::mean_volume_diameter() const {
+  return std::cbrt(6.0 * mean_volume() / std::numbers::pi);
+}
+
 }  // namespace dmls::engine

@@ -44,6 +44,9 @@ class SizeDistribution {
   /// The expected particle volume E[pi d^3 / 6] [m^3], exact (closed form) for every kind, for
   /// turning a target mass or solid volume into an expected particle count.
   double mean_volume() const;
+  /// The diameter of a sphere of mean_volume() [m]: the powder's representative particle where
+  /// a model needs one size (a Rosenthal field's depth, a lattice's spacing, a heated particle).
+  double mean_volume_diameter() const;
 
  private:
   struct Mono {

@@ -134,8 +134,7 @@ void check_process_spec(const ProcessSpec& spec) {
 
 RosenthalSource rosenthal_source(const ProcessSpec& spec, const LaserSpec& s) {
   const Material& m = spec.materials[static_cast<std::size_t>(spec.powder.material)];
-  const double diameter =
-      std::cbrt(6.0 * spec.powder.sizes.value().mean_volume() / std::numbers::pi);
+  const double diameter = spec.powder.sizes.value().mean_volume_diameter();
   return RosenthalSource{
       .absorbed_power = s.absorptivity * s.power,
       .conductivity = m.conductivity,

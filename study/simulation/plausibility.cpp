@@ -56,7 +56,7 @@ double line_centre_fluence(const engine::LaserSpec& laser) {
                                        (std::numbers::pi * radius * radius * speed);
   };
   double fluence = line(0.0);
-  for (double y = laser.scan.hatch; y < reach; y += laser.scan.hatch) fluence += 2.0 * line(y);
+  for (int k = 1; k * laser.scan.hatch < reach; ++k) fluence += 2.0 * line(k * laser.scan.hatch);
   return fluence;
 }
 
@@ -64,17 +64,8 @@ double line_centre_fluence(const engine::LaserSpec& laser) {
 /// J/kg (see surface_temperature_estimate).
 double surface_enthalpy(const engine::ProcessSpec& spec, const engine::LaserSpec& laser) {
   const engine::Material& material = spec.materials.at(spec.powder.material);
-  const double diameter =
-      std::cbrt(6.0 * spec.powder.sizes.value().mean_volume() / std::numbers::pi);
-  return 1.5 * line_centre_fluence(laser) / (material.density * diameter);
-}
-
-/// The share of the laser's power that brings the surface particles to `temperature`.
-double surface_power_share(const engine::ProcessSpec& spec, const engine::LaserSpec& laser,
-                           double temperature) {
-  const engine::EnthalpyCurve curve(spec.materials.at(spec.powder.material));
-  return (curve.enthalpy(temperature) - curve.enthalpy(spec.powder.initial_temperature)) /
-         surface_enthalpy(spec, laser);
+  return 1.5 * line_centre_fluence(laser) /
+         (material.density * spec.powder.sizes.value().mean_volume_diameter());
 }
 
 }  // namespace
@@ -121,16 +112,18 @@ std::vector<config::Diagnostic> plausibility_warnings(const config::Config& c,
     const double surface = surface_temperature_estimate(spec, *laser);
     const engine::Material& material = spec.materials.at(spec.powder.material);
     if (surface > material.boiling_point) {
+      // The enthalpy taken up is proportional to the power: the power that brings the surface
+      // to the boiling point is the power times the share of the enthalpy it needs.
+      const engine::EnthalpyCurve curve(material);
+      const double share = (curve.enthalpy(material.boiling_point) - curve.enthalpy(initial)) /
+                           surface_enthalpy(spec, *laser);
       out.push_back(config::diagnostic_at(
           c, "laser.power",
-          fmt::format(
-              "the surface particles under the scan lines would reach about {:.0f} K, past the "
-              "boiling point "
-              "({:.0f} K): the model has no evaporation, so their temperatures and the "
-              "responses that follow from them would not be physical; about {:.3g} W "
-              "or less stays below it at this speed and hatch",
-              surface, material.boiling_point,
-              laser->power * surface_power_share(spec, *laser, material.boiling_point))));
+          fmt::format("the surface particles under the scan lines would reach about {:.0f} K, "
+                      "past the boiling point ({:.0f} K): the model has no evaporation, so their "
+                      "temperatures and the responses that follow from them would not be "
+                      "physical; about {:.3g} W or less stays below it at this speed and hatch",
+                      surface, material.boiling_point, laser->power * share)));
     } else if (surface - initial < kBarelyWarmed) {
       out.push_back(config::diagnostic_at(
           c, "laser.power",

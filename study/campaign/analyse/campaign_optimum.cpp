@@ -243,15 +243,12 @@ nlohmann::json optimum_json(const config::Config& config, const AnalysisSettings
                             const optimizer::OptimisationResult& optimum,
                             std::optional<int> verification, const Records& records) {
   nlohmann::json record = optimizer::to_json(optimum);
+  const Response& objective = *find_response(*settings.objective);
   record["objective_response"] = {
-      {"name", *settings.objective},
+      {"name", objective.name},
       {"sense", settings.sense == optimizer::Sense::minimise ? "minimize" : "maximize"},
-      {"unit", find_response(*settings.objective)->unit},
-      {"range",
-       {find_response(*settings.objective)->minimum,
-        std::isfinite(find_response(*settings.objective)->maximum)
-            ? nlohmann::json(find_response(*settings.objective)->maximum)
-            : nlohmann::json()}}};
+      {"unit", objective.unit},
+      {"range", {objective.minimum, number_or_null(objective.maximum)}}};
   for (const Factor& f : plan.factors) record["units"][f.key] = f.unit;
   nlohmann::json on_bound = nlohmann::json::array();
   for (const optimizer::VariableResult& v : optimum.variables) {

@@ -44,7 +44,7 @@ double mechanics_steps(const engine::ProcessSpec& s) {
 /// a settled bed (a real pour's first steps are a free fall, several times cheaper per step
 /// than the packed bed that follows, and would make the estimate too low).
 engine::Particles touching_lattice(const engine::ProcessSpec& s, double count) {
-  const double diameter = std::cbrt(6.0 * s.powder.sizes.value().mean_volume() / M_PI);
+  const double diameter = s.powder.sizes.value().mean_volume_diameter();
   const double spacing = 0.98 * diameter;
   const auto nx = std::max<long>(1, static_cast<long>(s.bed.length / spacing));
   const auto ny = std::max<long>(1, static_cast<long>(s.bed.width / spacing));
