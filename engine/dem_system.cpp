@@ -197,37 +197,72 @@ IntegrationCheck DemSystem::run_kernels() {
   std::size_t first_too_fast = p.size();
   const bool parallel = static_cast<std::int64_t>(p.size() + wall_work) >= kMinParallelLoop;
   const int team = parallel ? omp_get_max_threads() : 1;
-  pair_blocks_.reset(p.size(), kPairBlock, team);
-  gather_blocks_.reset(p.size(), kGatherBlock, team);
-  // One team runs the pair, gather and wall kernels, each thread first on the particles of its
-  // share as in the integration (see BlockQueue): the threads meet once, after the pair kernel
-  // (the gather reads partner slots that any thread wrote), and are woken once per evaluation. A
-  // block's walls follow its gather, so walls and gather share the balancing, and its
-  // integration follows its walls: the block's forces are then complete, and nothing later in
-  // the pass reads its positions, velocities or temperatures.
-  // clang-format off
-#pragma omp parallel if (parallel) reduction(max : worst, lists) reduction(|| : exhausted) \
-    reduction(min : first_not_finite, first_too_fast)
-  // clang-format on
-  {
-    worst = evaluate_pairs<Model, conduct>(p, table_, settings_.time_step, neighbors_, pair_forces_,
-                                           settings_.conductance.model, settings_.gravity,
-                                           pair_blocks_);
-    IntegrationCheck mine{0, p.size(), p.size()};
-    gather_blocks_.run([&](std::size_t begin, std::size_t end) {
-      gather_pairs<Model::has_rolling, conduct>(p, neighbors_, pair_forces_, begin, end);
-      const WallKernelResult walls = add_wall_forces<Model, conduct>(begin, end);
+  // A block's gather, walls and integration (its second half kick, and the next step's first
+  // with the drift): once its pairs and those of every lower particle are done.
+  const auto finish = [&]<SlotOrder order>(std::size_t begin, std::size_t end,
+                                           IntegrationCheck& check) {
+    gather_pairs<Model::has_rolling, conduct, order>(p, neighbors_, pair_forces_, begin, end);
+    const WallKernelResult walls = add_wall_forces<Model, conduct>(begin, end);
+    if constexpr (after != AfterForces::nothing) {
+      second_half_kick<conduct, after == AfterForces::finish_and_drift>(
+          p, begin, end, settings_.time_step, settings_.max_speed, conduct ? &*heat_ : nullptr,
+          next, check);
+    }
+    return walls;
+  };
+  if (team == 1) {
+    // One pass in the particles' order: after every kFinishBatch particles, those evaluated are
+    // finished while they are in cache. Their forces are complete (a pair's owner is its lower
+    // index) and no later block reads them (a block reads its own particles and higher ones), so
+    // the results are those of two passes, bit for bit. The slots by owner: each block writes
+    // one contiguous run, where the partner order scattered its writes over lines not yet in
+    // cache, and the gather reads back slots written moments before.
+    pair_forces_.arrange(SlotOrder::by_owner, neighbors_);
+    IntegrationCheck check{0, p.size(), p.size()};
+    BlockContacts found;
+    std::size_t finished = 0;
+    for (std::size_t begin = 0; begin < p.size(); begin += kPairBlock) {
+      const std::size_t end = std::min(begin + kPairBlock, p.size());
+      worst = evaluate_pair_block<Model, conduct, SlotOrder::by_owner>(
+          p, table_, settings_.time_step, neighbors_, pair_forces_, settings_.conductance.model,
+          settings_.gravity, found, begin, end, worst);
+      if (end - finished < kFinishBatch && end < p.size()) continue;
+      const WallKernelResult walls =
+          finish.template operator()<SlotOrder::by_owner>(finished, end, check);
       worst = std::max(worst, walls.worst_overlap);
       exhausted = exhausted || walls.slots_exhausted;
-      if constexpr (after != AfterForces::nothing) {
-        second_half_kick<conduct, after == AfterForces::finish_and_drift>(
-            p, begin, end, settings_.time_step, settings_.max_speed, conduct ? &*heat_ : nullptr,
-            next, mine);
-      }
-    });
-    lists = mine.lists;
-    first_not_finite = mine.first_not_finite;
-    first_too_fast = mine.first_too_fast;
+      finished = end;
+    }
+    lists = check.lists;
+    first_not_finite = check.first_not_finite;
+    first_too_fast = check.first_too_fast;
+  } else {
+    // A team: the pair kernel, one barrier, then the gather, walls and integration in blocks,
+    // each thread first on the particles of its share as in the integration (see BlockQueue),
+    // woken once per evaluation. The slots in the partner order: a thread's blocks write mostly
+    // the runs of its own share's particles, and its gather reads one contiguous run each.
+    pair_forces_.arrange(SlotOrder::by_partner, neighbors_);
+    pair_blocks_.reset(p.size(), kPairBlock, team);
+    gather_blocks_.reset(p.size(), kGatherBlock, team);
+    // clang-format off
+#pragma omp parallel reduction(max : worst, lists) reduction(|| : exhausted) \
+    reduction(min : first_not_finite, first_too_fast)
+    // clang-format on
+    {
+      worst = evaluate_pairs<Model, conduct, SlotOrder::by_partner>(
+          p, table_, settings_.time_step, neighbors_, pair_forces_, settings_.conductance.model,
+          settings_.gravity, pair_blocks_);
+      IntegrationCheck mine{0, p.size(), p.size()};
+      gather_blocks_.run([&](std::size_t begin, std::size_t end) {
+        const WallKernelResult walls =
+            finish.template operator()<SlotOrder::by_partner>(begin, end, mine);
+        worst = std::max(worst, walls.worst_overlap);
+        exhausted = exhausted || walls.slots_exhausted;
+      });
+      lists = mine.lists;
+      first_not_finite = mine.first_not_finite;
+      first_too_fast = mine.first_too_fast;
+    }
   }
   if (exhausted) {
     throw SimulationError(
@@ -365,8 +400,7 @@ void DemSystem::build_lists(const std::vector<std::int64_t>& slots) {
 }
 
 void DemSystem::reset_pair_forces() {
-  pair_forces_.reset(neighbors_.shear, particles_.size(), table_.has_rolling_friction(),
-                     settings_.conduction);
+  pair_forces_.reset(neighbors_, table_.has_rolling_friction(), settings_.conduction);
 }
 
 void DemSystem::require_material(std::int32_t material, const char* owner) const {

@@ -145,8 +145,12 @@ void NeighborList::index_partners(std::size_t count) {
   for (const std::uint32_t j : partner) ++as_partner_first[j + 1];
   for (std::size_t k = 0; k < count; ++k) as_partner_first[k + 1] += as_partner_first[k];
   partner_position.resize(partner.size());
+  as_partner_pair.resize(partner.size());
   std::vector<std::uint32_t> fill(as_partner_first.begin(), as_partner_first.end() - 1);
-  for (std::uint32_t p = 0; p < partner.size(); ++p) partner_position[p] = fill[partner[p]]++;
+  for (std::uint32_t p = 0; p < partner.size(); ++p) {
+    partner_position[p] = fill[partner[p]]++;
+    as_partner_pair[partner_position[p]] = p;
+  }
 }
 
 }  // namespace dmls::engine

@@ -13,10 +13,10 @@
 // Both are half lists in compressed-row form: particle i's partners j > i are
 // partner[first[i] .. first[i+1]), ascending (owner[] holds the i of each slot). Each pair owns a
 // slot for its tangential history, so every pair is evaluated once; the partner order
-// (`as_partner_first`, `partner_position`) groups, for each particle, the pairs where it is the
-// partner, ascending, so that each particle sums its own forces in a fixed order. Results are
-// therefore bit-identical for any thread count, with no atomics, and do not depend on the near
-// skin: the near list drops only pairs that do not touch.
+// (`as_partner_first`, `partner_position`, `as_partner_pair`) groups, for each particle, the pairs
+// where it is the partner, ascending, so that each particle sums its own forces in a fixed order.
+// Results are therefore bit-identical for any thread count, with no atomics, and do not depend on
+// the near skin: the near list drops only pairs that do not touch.
 
 #include <cstdint>
 #include <vector>
@@ -68,8 +68,10 @@ class NeighborList {
   std::vector<Vec3> shear;                      ///< size P, tangential history of each pair
   std::vector<std::uint32_t> as_partner_first;  ///< size N + 1
   /// size P: where each pair stands in the partner order, in which particle k's pairs as the
-  /// partner are as_partner_first[k] .. as_partner_first[k+1], ascending by pair slot.
+  /// partner are as_partner_first[k] .. as_partner_first[k+1], ascending by pair slot (so by
+  /// owner); as_partner_pair is its inverse, the pair slot at each place of the partner order.
   std::vector<std::uint32_t> partner_position;
+  std::vector<std::uint32_t> as_partner_pair;
 
  private:
   void find_candidates(const Particles& particles);

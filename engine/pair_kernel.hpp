@@ -4,7 +4,9 @@
 // Particles are taken in blocks: the block's pairs in contact are found first, then evaluated in
 // one loop, each storing its force and torque lever in the pair's slot; each particle of the block
 // then sums the slots of its own pairs (where it is the lower index) while they are in cache, and
-// the gather kernel later adds, for each particle, the slots where it is the partner. Pairs no
+// the gather kernel later adds, for each particle, the slots where it is the partner. A pair's
+// owner is its lower index, so a particle's forces are complete as soon as the blocks up to its
+// own are done: the gather may follow the pair blocks in the same pass (DemSystem). Pairs no
 // longer in contact lose their tangential history (the contact has ended).
 //
 // With heat conduction (a template flag, so the mechanics-only kernel is unchanged and the choice
@@ -26,14 +28,22 @@
 
 namespace dmls::engine {
 
-/// What the pair kernel leaves behind. Per pair, stored in the partner order of the list
-/// (NeighborList::partner_position) so that each particle's gather reads one contiguous run: the
-/// force on the lower-index particle i, the lever n x F_t from which both torques follow (-r_i
-/// lever on i, -r_j lever on j), the rolling torque when the model has one and the heat flow into
-/// i with conduction; pairs not in contact hold zeros, so the gather adds them without testing.
-/// The sums over the pairs where a particle is the lower index ("own" pairs) are made by the pair
-/// kernel while they are in cache, in the particle's own force, torque (the lever sum, scaled by
-/// the radius in the gather) and heat flow, and in `own_rolling`; the gather then only visits the
+/// Where a pair's results stand in PairForces' slot arrays. By owner: at the pair's own slot (list
+/// order), so that a block of the pair kernel writes one contiguous run and the gather reaches a
+/// particle's pairs as the partner through NeighborList::as_partner_pair; one thread running the
+/// whole pass in order (DemSystem) reads them back while they are still in cache. By partner: in
+/// the partner order (NeighborList::partner_position), so that each particle's gather reads one
+/// contiguous run, and a thread's blocks write mostly the runs of its own share's particles; a
+/// team running the pair kernel, then the gather, keeps its data on its cores that way.
+enum class SlotOrder { by_owner, by_partner };
+
+/// What the pair kernel leaves behind. Per pair, in the slot order `order` says: the force on
+/// the lower-index particle i, the lever n x F_t from which both torques follow (-r_i lever on i,
+/// -r_j lever on j), the rolling torque when the model has one and the heat flow into i with
+/// conduction; pairs not in contact hold zeros, so the gather adds them without testing. The sums
+/// over the pairs where a particle is the lower index ("own" pairs) are made by the pair kernel
+/// while they are in cache, in the particle's own force, torque (the lever sum, scaled by the
+/// radius in the gather) and heat flow, and in `own_rolling`; the gather then only visits the
 /// pairs where it is the partner.
 struct PairForces {
   std::vector<std::uint8_t> touching;  ///< per pair slot (list order)
@@ -41,23 +51,52 @@ struct PairForces {
   std::vector<Vec3> lever;
   std::vector<Vec3> rolling;  ///< empty unless the model has rolling resistance
   std::vector<double> heat;   ///< W into i; empty unless heat is conducted
+  SlotOrder order = SlotOrder::by_owner;
 
   std::vector<Vec3> own_rolling;  ///< per particle; empty unless the model has rolling resistance
 
-  /// Fresh slots after a neighbour-list build: zero forces, and pairs with carried history
-  /// marked touching so that the kernel clears it if the contact has ended.
-  void reset(const std::vector<Vec3>& shear, std::size_t particles, bool with_rolling,
-             bool with_heat) {
-    const std::size_t pairs = shear.size();
+  /// Fresh slots for the near list of `list`, just built or selected: zero forces, and pairs
+  /// with carried history marked touching so that the kernel clears it if the contact has ended.
+  void reset(const NeighborList& list, bool with_rolling, bool with_heat) {
+    const std::size_t pairs = list.shear.size();
     touching.resize(pairs);
-    for (std::size_t p = 0; p < pairs; ++p) touching[p] = norm2(shear[p]) > 0.0 ? 1 : 0;
+    for (std::size_t p = 0; p < pairs; ++p) touching[p] = norm2(list.shear[p]) > 0.0 ? 1 : 0;
     force.assign(pairs, Vec3{});
     lever.assign(pairs, Vec3{});
     rolling.assign(with_rolling ? pairs : 0, Vec3{});
     heat.assign(with_heat ? pairs : 0, 0.0);
-    own_rolling.resize(with_rolling ? particles : 0);
+    own_rolling.resize(with_rolling ? list.first.size() - 1 : 0);
+  }
+
+  /// Puts the slots in the order `wanted`, moving what they hold (the contacts' last results and
+  /// the zeros of the others): the next evaluation rewrites every contact's slot, but the zeros
+  /// must stand where the gather reads them.
+  void arrange(SlotOrder wanted, const NeighborList& list) {
+    if (order == wanted) return;
+    const std::vector<std::uint32_t>& to =
+        wanted == SlotOrder::by_partner ? list.partner_position : list.as_partner_pair;
+    const auto move = [&](auto& values) {
+      auto moved = values;
+      for (std::size_t s = 0; s < values.size(); ++s) moved[to[s]] = values[s];
+      values.swap(moved);
+    };
+    move(force);
+    move(lever);
+    move(rolling);
+    move(heat);
+    order = wanted;
   }
 };
+
+/// The slot of pair `pair` in the order `order`.
+template <SlotOrder order>
+inline std::uint32_t slot_of(const NeighborList& list, std::uint32_t pair) {
+  if constexpr (order == SlotOrder::by_owner) {
+    return pair;
+  } else {
+    return list.partner_position[pair];
+  }
+}
 
 /// The pairs in contact among the own pairs of a block of particles, in list order, and what
 /// their evaluation gives. Finding them first, without a branch, and evaluating them in a second,
@@ -73,14 +112,15 @@ class BlockContacts {
 
   std::uint32_t size() const { return first.back(); }
 
-  /// Collects the contacts of particles [begin, end); clears the slots of contacts that ended.
-  template <bool with_rolling, bool conduct>
+  /// Collects the contacts of particles [begin, end); clears the slots (in the order `order`) of
+  /// contacts that ended.
+  template <bool with_rolling, bool conduct, SlotOrder order>
   void collect(const Particles& p, NeighborList& list, PairForces& out, std::size_t begin,
                std::size_t end) {
     const std::uint32_t slots_begin = list.first[begin];
     const std::uint32_t slots = list.first[end] - slots_begin;
     mark_touching(p, list, slots_begin, slots);
-    forget_ended<with_rolling, conduct>(list, out, slots_begin, slots);
+    forget_ended<with_rolling, conduct, order>(list, out, slots_begin, slots);
     // Raw pointers: the byte arrays may alias anything, and the compiler would reload every
     // vector's data pointer at each slot.
     // One flat loop over the block's slots, not one short loop per particle: the particles' pair
@@ -124,15 +164,15 @@ class BlockContacts {
   }
 
   /// Pairs that touched at the last evaluation and no longer do lose their history and forces.
-  template <bool with_rolling, bool conduct>
+  template <bool with_rolling, bool conduct, SlotOrder order>
   void forget_ended(NeighborList& list, PairForces& out, std::uint32_t slots_begin,
                     std::uint32_t slots) const {
     std::uint8_t* was = out.touching.data() + slots_begin;
     for (std::uint32_t s = 0; s < slots; ++s) {
       if (was[s] > touches[s]) {  // rare: the contact has just ended
-        const std::uint32_t slot = slots_begin + s;
-        list.shear[slot] = {};
-        const std::uint32_t at = list.partner_position[slot];
+        const std::uint32_t pair = slots_begin + s;
+        list.shear[pair] = {};
+        const std::uint32_t at = slot_of<order>(list, pair);
         out.force[at] = out.lever[at] = {};
         if (with_rolling) out.rolling[at] = {};
         if (conduct) out.heat[at] = 0.0;
@@ -191,7 +231,7 @@ void evaluate_contacts(const Particles& p, const ContactTable& table, double dt,
 /// Stores the evaluated contacts for the partners' gather (history in the pair slots), and each
 /// particle of the block sums its weight and its own contacts in list order (in its force, torque
 /// and heat flow). Returns the largest relative overlap.
-template <bool with_rolling, bool conduct>
+template <bool with_rolling, bool conduct, SlotOrder order>
 double store_contacts(Particles& p, const BlockContacts& found, std::size_t begin, std::size_t end,
                       const Vec3& gravity, NeighborList& list, PairForces& out,
                       double worst_overlap) {
@@ -217,7 +257,7 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
   const std::uint32_t contacts = found.size();
   for (std::uint32_t c = 0; c < contacts; ++c) {
     const std::uint32_t pair = pairs[c];
-    const std::uint32_t at = positions[pair];
+    const std::uint32_t at = order == SlotOrder::by_owner ? pair : positions[pair];
     const std::uint32_t i = owners[pair];
     shear[pair] = found.shear[c];
     slot_force[at] = forces[c];
@@ -235,33 +275,75 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
 /// that the block's slots stay in the first-level cache until they are summed.
 constexpr std::size_t kPairBlock = 64;
 
+/// How far ahead of a block the pair kernel asks for the particles' data. A block's partners
+/// are higher indices, up to a few thousand ahead in the spatial order, so most particles are
+/// first read as a lower block's partner, in a gather the hardware does not foresee: on a bed
+/// larger than the last-level cache each such read waited for memory (docs/performance.md).
+constexpr std::size_t kPrefetchAhead = 4096;
+
+/// Asks for the data the pair kernel reads of the particles [begin, end) as partners.
+template <bool conduct>
+inline void prefetch_partners(const Particles& p, std::size_t begin, std::size_t end) {
+  if (begin >= end) return;
+  const auto fetch = [&](const auto& values) {
+    const char* from = reinterpret_cast<const char*>(values.data() + begin);
+    const char* to = reinterpret_cast<const char*>(values.data() + end);
+    for (; from < to; from += 64) __builtin_prefetch(from, 0, 1);
+  };
+  fetch(p.position);
+  fetch(p.radius);
+  fetch(p.velocity);
+  fetch(p.angular_velocity);
+  fetch(p.mass);
+  fetch(p.material);
+  if (conduct) fetch(p.temperature);
+}
+
+/// Evaluates the own pairs of the particles [begin, end) (a block of at most kPairBlock), stores
+/// them in the slot order `order` for the partners' gather and sums each particle's own
+/// (store_contacts); returns the largest overlap relative to the smaller radius, of these and
+/// `worst_overlap`. `found` is the calling thread's scratch. `conductance` is only read when
+/// `conduct`. A block reads the particles [begin, end) and their partners (higher indices) and
+/// writes its own pairs' slots and the particles' own sums: blocks on different threads may run
+/// at once, and the results do not depend on which thread runs which.
+template <class Model, bool conduct, SlotOrder order>
+double evaluate_pair_block(Particles& p, const ContactTable& table, double dt, NeighborList& list,
+                           PairForces& out, ConductanceModel conductance, const Vec3& gravity,
+                           BlockContacts& found, std::size_t begin, std::size_t end,
+                           double worst_overlap) {
+  constexpr bool with_rolling = Model::has_rolling;
+  prefetch_partners<conduct>(p, std::min(begin + kPrefetchAhead, p.size()),
+                             std::min(end + kPrefetchAhead, p.size()));
+  found.collect<with_rolling, conduct, order>(p, list, out, begin, end);
+  evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
+  return store_contacts<with_rolling, conduct, order>(p, found, begin, end, gravity, list, out,
+                                                      worst_overlap);
+}
+
 /// Evaluates every pair of the half list in blocks of particles, as `blocks` hands them out (reset
-/// for p.size() particles in blocks of kPairBlock); returns the largest overlap relative to the
-/// smaller radius among the blocks the calling thread ran. `conductance` is only read when
-/// `conduct`. Called by every thread of a team, which meet at a barrier at the end, or by one
-/// thread alone. Each block is written by one thread: results do not depend on the thread count.
-template <class Model, bool conduct>
+/// for p.size() particles in blocks of kPairBlock), in the slot order `out.order`; returns the
+/// largest overlap relative to the smaller radius among the blocks the calling thread ran. Called
+/// by every thread of a team, which meet at a barrier at the end, or by one thread alone.
+template <class Model, bool conduct, SlotOrder order>
 double evaluate_pairs(Particles& p, const ContactTable& table, double dt, NeighborList& list,
                       PairForces& out, ConductanceModel conductance, const Vec3& gravity,
                       BlockQueue& blocks) {
-  constexpr bool with_rolling = Model::has_rolling;
   double worst_overlap = 0.0;
   BlockContacts found;
   blocks.run([&](std::size_t begin, std::size_t end) {
-    found.collect<with_rolling, conduct>(p, list, out, begin, end);
-    evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
-    worst_overlap = store_contacts<with_rolling, conduct>(p, found, begin, end, gravity, list, out,
-                                                          worst_overlap);
+    worst_overlap = evaluate_pair_block<Model, conduct, order>(
+        p, table, dt, list, out, conductance, gravity, found, begin, end, worst_overlap);
   });
 #pragma omp barrier
   return worst_overlap;
 }
 
-/// Each particle of [begin, end) sets its force to its own sum (left in it by evaluate_pairs)
-/// minus the forces of the pairs where it is the partner (in a fixed order), its torque likewise
-/// and, with conduction, its heat flow. After evaluate_pairs (the partner slots of a particle may
-/// have been written by any thread); any thread may gather any range.
-template <bool with_rolling, bool conduct>
+/// Each particle of [begin, end) sets its force to its own sum (left in it by
+/// evaluate_pair_block) minus the forces of the pairs where it is the partner (in a fixed order:
+/// ascending by owner), its torque likewise and, with conduction, its heat flow, from the slots
+/// in the order `order`. Once the pair blocks of every particle up to `end` are done (the slots of
+/// a particle may have been written by any thread); any thread may gather any range.
+template <bool with_rolling, bool conduct, SlotOrder order>
 void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in, std::size_t begin,
                   std::size_t end) {
   for (std::size_t k = begin; k < end; ++k) {
@@ -269,7 +351,8 @@ void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in, 
     Vec3 lever = p.torque[k];
     Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};
     double heat = conduct ? p.heat_flow[k] : 0.0;
-    for (std::uint32_t s = list.as_partner_first[k]; s < list.as_partner_first[k + 1]; ++s) {
+    for (std::uint32_t at = list.as_partner_first[k]; at < list.as_partner_first[k + 1]; ++at) {
+      const std::uint32_t s = order == SlotOrder::by_owner ? list.as_partner_pair[at] : at;
       force -= in.force[s];
       lever += in.lever[s];
       if (with_rolling) rolling -= in.rolling[s];

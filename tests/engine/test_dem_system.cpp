@@ -86,6 +86,29 @@ TEST(DemSystem, TheThreadGovernorChangesTheTimeNotTheTrajectory) {
   expect_identical(positions);
 }
 
+TEST(DemSystem, SwitchingBetweenOneThreadAndATeamMidRunKeepsTheTrajectory) {
+  // One thread runs the force pass in one sweep with the pair slots by owner, a team in two
+  // passes with the slots in the partner order; each switch moves the slots (contacts' last
+  // results, and the zeros of the others) into the other order. Contacts open and close while
+  // the bed settles, so a slot left where the other order does not expect it would show.
+  const int before = omp_get_max_threads();
+  std::vector<std::vector<Vec3>> positions;
+  for (const bool switching : {false, true}) {
+    DemSettings settings = settling_settings();
+    settings.adapt_threads = false;
+    omp_set_num_threads(1);
+    DemSystem system = falling_bed(settings);
+    for (const int threads : {2, 1, 2, 1}) {
+      omp_set_num_threads(switching ? threads : 1);
+      system.run(150);
+    }
+    EXPECT_GT(system.contacts(), 1000u);
+    positions.push_back(system.particles().position);
+  }
+  omp_set_num_threads(before);
+  expect_identical(positions);
+}
+
 TEST(DemSystem, TheNearSkinChangesTheCostNotTheTrajectory) {
   // The near list only drops pairs that do not touch, and carries the history of the others, so
   // trajectories are bit-identical whatever its skin; a small one is re-selected often.

@@ -42,17 +42,22 @@ PairSet brute_force(const Particles& p, double skin) {
 
 PairSet near_pairs(const NeighborList& list) {
   PairSet pairs;
-  const std::set<std::uint32_t> positions(list.partner_position.begin(),
-                                          list.partner_position.end());
-  EXPECT_EQ(positions.size(), list.pairs()) << "the partner order is a permutation";
+  const std::set<std::uint32_t> slots(list.as_partner_pair.begin(), list.as_partner_pair.end());
+  EXPECT_EQ(slots.size(), list.pairs()) << "the partner order is a permutation";
   for (std::uint32_t i = 0; i + 1 < list.first.size(); ++i) {
     for (std::uint32_t s = list.first[i]; s < list.first[i + 1]; ++s) {
-      const std::uint32_t j = list.partner[s];
       EXPECT_EQ(list.owner[s], i);
-      // The slot stands in j's run of the partner order.
-      EXPECT_GE(list.partner_position[s], list.as_partner_first[j]);
-      EXPECT_LT(list.partner_position[s], list.as_partner_first[j + 1]);
-      pairs.insert({i, j});
+      pairs.insert({i, list.partner[s]});
+    }
+  }
+  // Particle j's run of the partner order holds its pairs as the partner, ascending.
+  for (std::uint32_t j = 0; j + 1 < list.as_partner_first.size(); ++j) {
+    for (std::uint32_t at = list.as_partner_first[j]; at < list.as_partner_first[j + 1]; ++at) {
+      EXPECT_EQ(list.partner[list.as_partner_pair[at]], j);
+      EXPECT_EQ(list.partner_position[list.as_partner_pair[at]], at);
+      if (at > list.as_partner_first[j]) {
+        EXPECT_LT(list.as_partner_pair[at - 1], list.as_partner_pair[at]);
+      }
     }
   }
   return pairs;
