@@ -281,24 +281,6 @@ constexpr std::size_t kPairBlock = 64;
 /// larger than the last-level cache each such read waited for memory (docs/performance.md).
 constexpr std::size_t kPrefetchAhead = 4096;
 
-/// Asks for the data the pair kernel reads of the particles [begin, end) as partners.
-template <bool conduct>
-inline void prefetch_partners(const Particles& p, std::size_t begin, std::size_t end) {
-  if (begin >= end) return;
-  const auto fetch = [&](const auto& values) {
-    const char* from = reinterpret_cast<const char*>(values.data() + begin);
-    const char* to = reinterpret_cast<const char*>(values.data() + end);
-    for (; from < to; from += 64) __builtin_prefetch(from, 0, 1);
-  };
-  fetch(p.position);
-  fetch(p.radius);
-  fetch(p.velocity);
-  fetch(p.angular_velocity);
-  fetch(p.mass);
-  fetch(p.material);
-  if (conduct) fetch(p.temperature);
-}
-
 /// Evaluates the own pairs of the particles [begin, end) (a block of at most kPairBlock), stores
 /// them in the slot order `order` for the partners' gather and sums each particle's own
 /// (store_contacts); returns the largest overlap relative to the smaller radius, of these and
@@ -312,10 +294,26 @@ double evaluate_pair_block(Particles& p, const ContactTable& table, double dt, N
                            BlockContacts& found, std::size_t begin, std::size_t end,
                            double worst_overlap) {
   constexpr bool with_rolling = Model::has_rolling;
-  prefetch_partners<conduct>(p, std::min(begin + kPrefetchAhead, p.size()),
-                             std::min(end + kPrefetchAhead, p.size()));
+  // The partners' data of a block kPrefetchAhead ahead, asked for a few arrays before each of
+  // the block's phases: about a hundred requests at once overran the core's miss buffers (the
+  // 1.46 M-particle bed ran 14 % slower with them all before the first phase).
+  const std::size_t ahead = std::min(begin + kPrefetchAhead, p.size());
+  const std::size_t ahead_end = std::min(end + kPrefetchAhead, p.size());
+  const auto prefetch = [&](const auto& values) {  // one request per cache line
+    if (ahead >= ahead_end) return;
+    const char* from = reinterpret_cast<const char*>(values.data() + ahead);
+    const char* to = reinterpret_cast<const char*>(values.data() + ahead_end);
+    for (; from < to; from += 64) __builtin_prefetch(from, 0, 1);
+  };
+  prefetch(p.position);
+  prefetch(p.radius);
   found.collect<with_rolling, conduct, order>(p, list, out, begin, end);
+  prefetch(p.velocity);
+  prefetch(p.angular_velocity);
   evaluate_contacts<Model, conduct>(p, table, dt, list, conductance, found);
+  prefetch(p.mass);
+  prefetch(p.material);
+  if (conduct) prefetch(p.temperature);
   return store_contacts<with_rolling, conduct, order>(p, found, begin, end, gravity, list, out,
                                                       worst_overlap);
 }
