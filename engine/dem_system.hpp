@@ -214,10 +214,10 @@ class DemSystem {
   BlockQueue integration_blocks_;  ///< the first half kick and drift of a run's first step
   ThreadGovernor governor_{1};
   static constexpr std::size_t kGatherBlock = 512;
+  BlockQueue gather_blocks_;  ///< the gather, the walls and the integration of the other steps
   /// Particles a one-thread force pass finishes at once, while they are in cache (a few hundred
   /// kB of their data).
   static constexpr std::size_t kFinishBatch = 512;
-  BlockQueue gather_blocks_;  ///< the gather, the walls and the integration of the other steps
   std::vector<Wall> walls_;
   WallCandidates wall_candidates_;
   std::vector<Departure> departures_;

@@ -88,16 +88,6 @@ struct PairForces {
   }
 };
 
-/// The slot of pair `pair` in the order `order`.
-template <SlotOrder order>
-inline std::uint32_t slot_of(const NeighborList& list, std::uint32_t pair) {
-  if constexpr (order == SlotOrder::by_owner) {
-    return pair;
-  } else {
-    return list.partner_position[pair];
-  }
-}
-
 /// The pairs in contact among the own pairs of a block of particles, in list order, and what
 /// their evaluation gives. Finding them first, without a branch, and evaluating them in a second,
 /// branch-free loop over contiguous arrays lets the compiler evaluate several contacts at once in
@@ -172,7 +162,7 @@ class BlockContacts {
       if (was[s] > touches[s]) {  // rare: the contact has just ended
         const std::uint32_t pair = slots_begin + s;
         list.shear[pair] = {};
-        const std::uint32_t at = slot_of<order>(list, pair);
+        const std::uint32_t at = order == SlotOrder::by_owner ? pair : list.partner_position[pair];
         out.force[at] = out.lever[at] = {};
         if (with_rolling) out.rolling[at] = {};
         if (conduct) out.heat[at] = 0.0;
@@ -319,7 +309,8 @@ double evaluate_pair_block(Particles& p, const ContactTable& table, double dt, N
 }
 
 /// Evaluates every pair of the half list in blocks of particles, as `blocks` hands them out (reset
-/// for p.size() particles in blocks of kPairBlock), in the slot order `out.order`; returns the
+/// for p.size() particles in blocks of kPairBlock), in the slot order `order` (which
+/// PairForces::arrange has put `out` in); returns the
 /// largest overlap relative to the smaller radius among the blocks the calling thread ran. Called
 /// by every thread of a team, which meet at a barrier at the end, or by one thread alone.
 template <class Model, bool conduct, SlotOrder order>
