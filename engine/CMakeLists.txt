@@ -12,6 +12,7 @@ add_library(dmls_engine STATIC
   spatial_order.cpp
   neighbor_list.cpp
   openmp_wait.cpp
+  pair_slots.cpp
   particles.cpp
   thread_governor.cpp
   wall_candidates.cpp

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -43,6 +44,9 @@ DemSystem::DemSystem(Particles particles, std::vector<Material> materials, std::
       neighbors_(make_neighbor_list(settings, particles_)),
       walls_(std::move(walls)) {
   if (!(settings_.time_step > 0.0)) throw std::invalid_argument("time step must be positive");
+  if (!std::has_single_bit(settings_.pair_ring_slots)) {
+    throw std::invalid_argument("pair_ring_slots must be a power of two");
+  }
   for (const std::int32_t m : particles_.material) require_material(m, "a particle");
   for (const Wall& wall : walls_) require_material(wall.material, "a wall");
   if (settings_.conduction) {
@@ -214,21 +218,23 @@ IntegrationCheck DemSystem::run_kernels() {
     // One pass in the particles' order: after every kFinishBatch particles, those evaluated are
     // finished while they are in cache. Their forces are complete (a pair's owner is its lower
     // index) and no later block reads them (a block reads its own particles and higher ones), so
-    // the results are those of two passes, bit for bit. The slots by owner: each block writes
-    // one contiguous run, where the partner order scattered its writes over lines not yet in
-    // cache, and the gather reads back slots written moments before.
-    pair_forces_.arrange(SlotOrder::by_owner, neighbors_);
+    // the results are those of two passes, bit for bit. The slots in the owner ring: each block
+    // writes one contiguous run, where the partner order scattered its writes over lines not yet
+    // in cache, and the gather reads back slots written moments before, in a ring that stays in
+    // cache however large the bed.
+    pair_forces_.arrange(SlotOrder::owner_ring, neighbors_, kFinishBatch,
+                         settings_.pair_ring_slots);
     IntegrationCheck check{0, p.size(), p.size()};
     BlockContacts found;
     std::size_t finished = 0;
     for (std::size_t begin = 0; begin < p.size(); begin += kPairBlock) {
       const std::size_t end = std::min(begin + kPairBlock, p.size());
-      worst = evaluate_pair_block<Model, conduct, SlotOrder::by_owner>(
+      worst = evaluate_pair_block<Model, conduct, SlotOrder::owner_ring>(
           p, table_, settings_.time_step, neighbors_, pair_forces_, settings_.conductance.model,
           settings_.gravity, found, begin, end, worst);
       if (end - finished < kFinishBatch && end < p.size()) continue;
       const WallKernelResult walls =
-          finish.template operator()<SlotOrder::by_owner>(finished, end, check);
+          finish.template operator()<SlotOrder::owner_ring>(finished, end, check);
       worst = std::max(worst, walls.worst_overlap);
       exhausted = exhausted || walls.slots_exhausted;
       finished = end;
@@ -241,7 +247,8 @@ IntegrationCheck DemSystem::run_kernels() {
     // each thread first on the particles of its share as in the integration (see BlockQueue),
     // woken once per evaluation. The slots in the partner order: a thread's blocks write mostly
     // the runs of its own share's particles, and its gather reads one contiguous run each.
-    pair_forces_.arrange(SlotOrder::by_partner, neighbors_);
+    pair_forces_.arrange(SlotOrder::by_partner, neighbors_, kFinishBatch,
+                         settings_.pair_ring_slots);
     pair_blocks_.reset(p.size(), kPairBlock, team);
     gather_blocks_.reset(p.size(), kGatherBlock, team);
     // clang-format off

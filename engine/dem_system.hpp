@@ -68,6 +68,10 @@ struct DemSettings {
   double max_speed = 100.0;           ///< m/s
   double max_overlap_fraction = 0.5;  ///< of the smaller radius
   int rebuilds_between_sorts = 20;    ///< spatial reordering for cache locality; 0 disables
+  /// Pair slots of one thread's force sweep, a power of two (SlotOrder::owner_ring in
+  /// pair_slots.hpp): 8192 slots, 460 kB with conduction, stay in a core's cache beside the
+  /// partners' data. Only the cost depends on it, not the results.
+  std::size_t pair_ring_slots = 8192;
   /// Heat conduction over the contacts, every step; off, temperatures are left alone.
   bool conduction = false;
   ConductanceSettings conductance;
@@ -218,6 +222,7 @@ class DemSystem {
   /// Particles a one-thread force pass finishes at once, while they are in cache (a few hundred
   /// kB of their data).
   static constexpr std::size_t kFinishBatch = 512;
+  static_assert(kFinishBatch % kPairBlock == 0, "a batch ends where a pair block ends");
   std::vector<Wall> walls_;
   WallCandidates wall_candidates_;
   std::vector<Departure> departures_;

@@ -22,71 +22,12 @@
 #include "engine/block_queue.hpp"
 #include "engine/contact/granular_model.hpp"
 #include "engine/neighbor_list.hpp"
+#include "engine/pair_slots.hpp"
 #include "engine/parallel.hpp"
 #include "engine/particles.hpp"
 #include "engine/thermal/conductance.hpp"
 
 namespace dmls::engine {
-
-/// Where a pair's results stand in PairForces' slot arrays. By owner: at the pair's own slot (list
-/// order), so that a block of the pair kernel writes one contiguous run and the gather reaches a
-/// particle's pairs as the partner through NeighborList::as_partner_pair; one thread running the
-/// whole pass in order (DemSystem) reads them back while they are still in cache. By partner: in
-/// the partner order (NeighborList::partner_position), so that each particle's gather reads one
-/// contiguous run, and a thread's blocks write mostly the runs of its own share's particles; a
-/// team running the pair kernel, then the gather, keeps its data on its cores that way.
-enum class SlotOrder { by_owner, by_partner };
-
-/// What the pair kernel leaves behind. Per pair, in the slot order `order` says: the force on
-/// the lower-index particle i, the lever n x F_t from which both torques follow (-r_i lever on i,
-/// -r_j lever on j), the rolling torque when the model has one and the heat flow into i with
-/// conduction; pairs not in contact hold zeros, so the gather adds them without testing. The sums
-/// over the pairs where a particle is the lower index ("own" pairs) are made by the pair kernel
-/// while they are in cache, in the particle's own force, torque (the lever sum, scaled by the
-/// radius in the gather) and heat flow, and in `own_rolling`; the gather then only visits the
-/// pairs where it is the partner.
-struct PairForces {
-  std::vector<std::uint8_t> touching;  ///< per pair slot (list order)
-  std::vector<Vec3> force;
-  std::vector<Vec3> lever;
-  std::vector<Vec3> rolling;  ///< empty unless the model has rolling resistance
-  std::vector<double> heat;   ///< W into i; empty unless heat is conducted
-  SlotOrder order = SlotOrder::by_owner;
-
-  std::vector<Vec3> own_rolling;  ///< per particle; empty unless the model has rolling resistance
-
-  /// Fresh slots for the near list of `list`, just built or selected: zero forces, and pairs
-  /// with carried history marked touching so that the kernel clears it if the contact has ended.
-  void reset(const NeighborList& list, bool with_rolling, bool with_heat) {
-    const std::size_t pairs = list.shear.size();
-    touching.resize(pairs);
-    for (std::size_t p = 0; p < pairs; ++p) touching[p] = norm2(list.shear[p]) > 0.0 ? 1 : 0;
-    force.assign(pairs, Vec3{});
-    lever.assign(pairs, Vec3{});
-    rolling.assign(with_rolling ? pairs : 0, Vec3{});
-    heat.assign(with_heat ? pairs : 0, 0.0);
-    own_rolling.resize(with_rolling ? list.first.size() - 1 : 0);
-  }
-
-  /// Puts the slots in the order `wanted`, moving what they hold (the contacts' last results and
-  /// the zeros of the others): the next evaluation rewrites every contact's slot, but the zeros
-  /// must stand where the gather reads them.
-  void arrange(SlotOrder wanted, const NeighborList& list) {
-    if (order == wanted) return;
-    const std::vector<std::uint32_t>& to =
-        wanted == SlotOrder::by_partner ? list.partner_position : list.as_partner_pair;
-    const auto move = [&](auto& values) {
-      auto moved = values;
-      for (std::size_t s = 0; s < values.size(); ++s) moved[to[s]] = values[s];
-      values.swap(moved);
-    };
-    move(force);
-    move(lever);
-    move(rolling);
-    move(heat);
-    order = wanted;
-  }
-};
 
 /// The pairs in contact among the own pairs of a block of particles, in list order, and what
 /// their evaluation gives. Finding them first, without a branch, and evaluating them in a second,
@@ -162,7 +103,8 @@ class BlockContacts {
       if (was[s] > touches[s]) {  // rare: the contact has just ended
         const std::uint32_t pair = slots_begin + s;
         list.shear[pair] = {};
-        const std::uint32_t at = order == SlotOrder::by_owner ? pair : list.partner_position[pair];
+        const std::uint32_t at =
+            order == SlotOrder::owner_ring ? out.ring_slot[pair] : list.partner_position[pair];
         out.force[at] = out.lever[at] = {};
         if (with_rolling) out.rolling[at] = {};
         if (conduct) out.heat[at] = 0.0;
@@ -218,6 +160,25 @@ void evaluate_contacts(const Particles& p, const ContactTable& table, double dt,
   }
 }
 
+/// Zeroes the owner-ring slots p mod the ring's size of the pairs p of particles [begin, end),
+/// which hold a lower pair's results (read by now), so that the pairs not in contact hold zeros
+/// for the gather; a far pair's slot of its own keeps its zero.
+template <bool with_rolling, bool conduct>
+void clear_ring_run(const NeighborList& list, PairForces& out, std::size_t begin, std::size_t end) {
+  const std::size_t from = list.first[begin] & (out.ring_size - 1);
+  const std::size_t count = list.first[end] - list.first[begin];
+  // At most two runs: up to the ring's end, and from its start.
+  const std::size_t tail = std::min(count, out.ring_size - from);
+  const auto clear = [&](auto& slots, auto zero) {
+    std::fill_n(slots.begin() + from, tail, zero);
+    std::fill_n(slots.begin(), count - tail, zero);
+  };
+  clear(out.force, Vec3{});
+  clear(out.lever, Vec3{});
+  if (with_rolling) clear(out.rolling, Vec3{});
+  if (conduct) clear(out.heat, 0.0);
+}
+
 /// Stores the evaluated contacts for the partners' gather (history in the pair slots), and each
 /// particle of the block sums its weight and its own contacts in list order (in its force, torque
 /// and heat flow). Returns the largest relative overlap.
@@ -231,11 +192,16 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
     if (with_rolling) out.own_rolling[i] = {};
     if (conduct) p.heat_flow[i] = 0.0;
   }
+  if constexpr (order == SlotOrder::owner_ring) {
+    if (out.ring_size < list.shear.size())
+      clear_ring_run<with_rolling, conduct>(list, out, begin, end);
+  }
   // One flat loop over the contacts, adding into the owners' sums in memory: a loop per particle
   // would end in a mispredicted branch for most particles (their contact counts vary). Raw
   // pointers: through the vectors the compiler would reload every data pointer after each store.
   const std::uint32_t* pairs = found.pair.data();
-  const std::uint32_t* positions = list.partner_position.data();
+  const std::uint32_t* slot_of =
+      order == SlotOrder::owner_ring ? out.ring_slot.data() : list.partner_position.data();
   const std::uint32_t* owners = list.owner.data();
   const Vec3* forces = found.force.data();
   const Vec3* levers = found.lever.data();
@@ -247,7 +213,7 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
   const std::uint32_t contacts = found.size();
   for (std::uint32_t c = 0; c < contacts; ++c) {
     const std::uint32_t pair = pairs[c];
-    const std::uint32_t at = order == SlotOrder::by_owner ? pair : positions[pair];
+    const std::uint32_t at = slot_of[pair];
     const std::uint32_t i = owners[pair];
     shear[pair] = found.shear[c];
     slot_force[at] = forces[c];
@@ -341,7 +307,7 @@ void gather_pairs(Particles& p, const NeighborList& list, const PairForces& in, 
     Vec3 rolling = with_rolling ? in.own_rolling[k] : Vec3{};
     double heat = conduct ? p.heat_flow[k] : 0.0;
     for (std::uint32_t at = list.as_partner_first[k]; at < list.as_partner_first[k + 1]; ++at) {
-      const std::uint32_t s = order == SlotOrder::by_owner ? list.as_partner_pair[at] : at;
+      const std::uint32_t s = order == SlotOrder::owner_ring ? in.ring_slot_as_partner[at] : at;
       force -= in.force[s];
       lever += in.lever[s];
       if (with_rolling) rolling -= in.rolling[s];

@@ -22,6 +22,7 @@ add_executable(dmls_engine_tests
   engine/test_dem_system.cpp
   engine/test_thread_governor.cpp
   engine/test_neighbor_list.cpp
+  engine/test_pair_slots.cpp
   engine/test_block_queue.cpp
   engine/test_wall_contacts.cpp
   engine/test_coupled_conduction.cpp

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "engine/dem_system.hpp"
 #include "engine/insertion/insertion.hpp"
@@ -87,10 +89,10 @@ TEST(DemSystem, TheThreadGovernorChangesTheTimeNotTheTrajectory) {
 }
 
 TEST(DemSystem, SwitchingBetweenOneThreadAndATeamMidRunKeepsTheTrajectory) {
-  // One thread runs the force pass in one sweep with the pair slots by owner, a team in two
-  // passes with the slots in the partner order; each switch moves the slots (contacts' last
-  // results, and the zeros of the others) into the other order. Contacts open and close while
-  // the bed settles, so a slot left where the other order does not expect it would show.
+  // One thread runs the force pass in one sweep with the pair slots in the owner ring, a team in
+  // two passes with the slots in the partner order; each switch makes fresh zeroed slots in the
+  // other order. Contacts open and close while the bed settles, so a slot holding what the
+  // other order left, where the gather expects a zero, would show.
   const int before = omp_get_max_threads();
   std::vector<std::vector<Vec3>> positions;
   for (const bool switching : {false, true}) {
@@ -107,6 +109,34 @@ TEST(DemSystem, SwitchingBetweenOneThreadAndATeamMidRunKeepsTheTrajectory) {
   }
   omp_set_num_threads(before);
   expect_identical(positions);
+}
+
+TEST(DemSystem, ThePairRingChangesTheCostNotTheTrajectory) {
+  // One thread keeps its pair slots in a ring (pair_slots.hpp); a ring of 64 slots (raised to a
+  // batch's run, a few thousand) wraps many times per force pass and leaves the pairs whose
+  // partners lie far ahead in slots of their own. The trajectories match, bit for bit, those of
+  // the default ring (which holds this bed's whole list) and of a team, which keeps a slot per
+  // pair.
+  const int before = omp_get_max_threads();
+  std::vector<std::vector<Vec3>> positions;
+  for (const auto& [threads, ring] : {std::pair{1, 8192}, std::pair{1, 64}, std::pair{2, 64}}) {
+    omp_set_num_threads(threads);
+    DemSettings settings = settling_settings();
+    settings.adapt_threads = false;
+    settings.pair_ring_slots = static_cast<std::size_t>(ring);
+    DemSystem system = falling_bed(settings);
+    system.run(600);
+    EXPECT_GT(system.contacts(), 1000u);
+    positions.push_back(system.particles().position);
+  }
+  omp_set_num_threads(before);
+  expect_identical(positions);
+}
+
+TEST(DemSystem, ARingThatIsNotAPowerOfTwoIsRefused) {
+  DemSettings settings = settling_settings();
+  settings.pair_ring_slots = 1000;
+  EXPECT_THROW(falling_bed(settings), std::invalid_argument);
 }
 
 TEST(DemSystem, TheNearSkinChangesTheCostNotTheTrajectory) {
