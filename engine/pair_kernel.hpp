@@ -103,8 +103,7 @@ class BlockContacts {
       if (was[s] > touches[s]) {  // rare: the contact has just ended
         const std::uint32_t pair = slots_begin + s;
         list.shear[pair] = {};
-        const std::uint32_t at =
-            order == SlotOrder::owner_ring ? out.ring_slot[pair] : list.partner_position[pair];
+        const std::uint32_t at = out.slot_of_pair<order>(list)[pair];
         out.force[at] = out.lever[at] = {};
         if (with_rolling) out.rolling[at] = {};
         if (conduct) out.heat[at] = 0.0;
@@ -200,8 +199,7 @@ double store_contacts(Particles& p, const BlockContacts& found, std::size_t begi
   // would end in a mispredicted branch for most particles (their contact counts vary). Raw
   // pointers: through the vectors the compiler would reload every data pointer after each store.
   const std::uint32_t* pairs = found.pair.data();
-  const std::uint32_t* slot_of =
-      order == SlotOrder::owner_ring ? out.ring_slot.data() : list.partner_position.data();
+  const std::uint32_t* slot_of = out.slot_of_pair<order>(list);
   const std::uint32_t* owners = list.owner.data();
   const Vec3* forces = found.force.data();
   const Vec3* levers = found.lever.data();

@@ -18,13 +18,8 @@ void PairForces::reset(const NeighborList& list, bool with_rolling, bool with_he
 void PairForces::arrange(SlotOrder wanted, const NeighborList& list, std::size_t batch,
                          std::size_t ring_slots) {
   if (arranged_ && order == wanted) return;
-  std::size_t slots = list.shear.size();
-  if (wanted == SlotOrder::owner_ring) {
-    place_in_ring(list, batch, ring_slots);
-    slots = ring_size + static_cast<std::size_t>(
-                            std::count_if(ring_slot.begin(), ring_slot.end(),
-                                          [&](std::uint32_t s) { return s >= ring_size; }));
-  }
+  const std::size_t slots =
+      wanted == SlotOrder::owner_ring ? place_in_ring(list, batch, ring_slots) : list.shear.size();
   force.assign(slots, Vec3{});
   lever.assign(slots, Vec3{});
   rolling.assign(rolling_ ? slots : 0, Vec3{});
@@ -33,8 +28,8 @@ void PairForces::arrange(SlotOrder wanted, const NeighborList& list, std::size_t
   arranged_ = true;
 }
 
-void PairForces::place_in_ring(const NeighborList& list, std::size_t batch,
-                               std::size_t ring_slots) {
+std::size_t PairForces::place_in_ring(const NeighborList& list, std::size_t batch,
+                                      std::size_t ring_slots) {
   // Particle j is gathered right after the pairs of every particle below
   // e(j) = min(N, batch (floor(j / batch) + 1)) are written, so pair p, whose partner is j, may
   // stand at p mod R when first[e(j)] - p <= R: the pairs written between p and j's gather are
@@ -49,25 +44,26 @@ void PairForces::place_in_ring(const NeighborList& list, std::size_t batch,
     ring_size = std::max<std::size_t>(
         ring_size, std::bit_ceil(std::size_t{list.first[end] - list.first[begin]}));
   }
+  // The far pairs are marked first, then numbered in list order after the ring.
+  constexpr std::uint32_t kFar = ~std::uint32_t{0};
   const std::uint32_t mask = static_cast<std::uint32_t>(ring_size - 1);
   ring_slot.resize(pairs);
-  for (std::size_t p = 0; p < pairs; ++p) ring_slot[p] = static_cast<std::uint32_t>(p) & mask;
-  std::vector<std::uint8_t> far(pairs, 0);
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t e = std::min(n, batch * (j / batch + 1));
     for (std::uint32_t at = list.as_partner_first[j]; at < list.as_partner_first[j + 1]; ++at) {
       const std::uint32_t p = list.as_partner_pair[at];
-      far[p] = list.first[e] - p > ring_size ? 1 : 0;
+      ring_slot[p] = list.first[e] - p > ring_size ? kFar : p & mask;
     }
   }
   auto next = static_cast<std::uint32_t>(ring_size);
-  for (std::size_t p = 0; p < pairs; ++p) {
-    if (far[p]) ring_slot[p] = next++;
+  for (std::uint32_t& slot : ring_slot) {
+    if (slot == kFar) slot = next++;
   }
   ring_slot_as_partner.resize(pairs);
   for (std::size_t at = 0; at < pairs; ++at) {
     ring_slot_as_partner[at] = ring_slot[list.as_partner_pair[at]];
   }
+  return next;
 }
 
 }  // namespace dmls::engine

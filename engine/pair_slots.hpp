@@ -70,8 +70,17 @@ struct PairForces {
   void arrange(SlotOrder wanted, const NeighborList& list, std::size_t batch,
                std::size_t ring_slots);
 
+  /// Each pair's slot, in the order `in`: `ring_slot` in the owner ring,
+  /// NeighborList::partner_position by partner.
+  template <SlotOrder in>
+  const std::uint32_t* slot_of_pair(const NeighborList& list) const {
+    return in == SlotOrder::owner_ring ? ring_slot.data() : list.partner_position.data();
+  }
+
  private:
-  void place_in_ring(const NeighborList& list, std::size_t batch, std::size_t ring_slots);
+  /// Fills ring_slot, ring_slot_as_partner and ring_size; returns the number of slots (the ring
+  /// and the far pairs' own).
+  std::size_t place_in_ring(const NeighborList& list, std::size_t batch, std::size_t ring_slots);
 
   bool rolling_ = false;
   bool heat_ = false;
