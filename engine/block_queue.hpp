@@ -42,6 +42,16 @@ class BlockQueue {
     }
   }
 
+  /// The end of the share that holds particle `particle` (the next share's particles are, at
+  /// first, another thread's).
+  std::size_t share_end(std::size_t particle) const {
+    for (std::size_t t = 0; t < threads_; ++t) {
+      const Share share = share_of(count_, t, threads_);
+      if (particle < share.end) return share.end;
+    }
+    return count_;
+  }
+
   /// Called by every thread of the team (or by one thread alone, which then takes every block):
   /// calls body(begin, end) with the particles [begin, end) of each block the calling thread
   /// takes.

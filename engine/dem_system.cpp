@@ -231,7 +231,7 @@ IntegrationCheck DemSystem::run_kernels() {
       const std::size_t end = std::min(begin + kPairBlock, p.size());
       worst = evaluate_pair_block<Model, conduct, SlotOrder::owner_ring>(
           p, table_, settings_.time_step, neighbors_, pair_forces_, settings_.conductance.model,
-          settings_.gravity, found, begin, end, worst);
+          settings_.gravity, found, begin, end, p.size(), worst);
       if (end - finished < kFinishBatch && end < p.size()) continue;
       const WallKernelResult walls =
           finish.template operator()<SlotOrder::owner_ring>(finished, end, check);

@@ -238,21 +238,24 @@ constexpr std::size_t kPrefetchAhead = 4096;
 /// Evaluates the own pairs of the particles [begin, end) (a block of at most kPairBlock), stores
 /// them in the slot order `order` for the partners' gather and sums each particle's own
 /// (store_contacts); returns the largest overlap relative to the smaller radius, of these and
-/// `worst_overlap`. `found` is the calling thread's scratch. `conductance` is only read when
-/// `conduct`. A block reads the particles [begin, end) and their partners (higher indices) and
-/// writes its own pairs' slots and the particles' own sums: blocks on different threads may run
-/// at once, and the results do not depend on which thread runs which.
+/// `worst_overlap`. `found` is the calling thread's scratch. The particles ahead are asked for
+/// up to `prefetch_end` only: in a team, the end of the block's share, beyond which the
+/// particles are another thread's, which wrote them last (asking for them pulled thousands of
+/// particles' lines from the other core's cache every step, docs/performance.md). `conductance` is
+/// only read when `conduct`. A block reads the particles [begin, end) and their partners (higher
+/// indices) and writes its own pairs' slots and the particles' own sums: blocks on different
+/// threads may run at once, and the results do not depend on which thread runs which.
 template <class Model, bool conduct, SlotOrder order>
 double evaluate_pair_block(Particles& p, const ContactTable& table, double dt, NeighborList& list,
                            PairForces& out, ConductanceModel conductance, const Vec3& gravity,
                            BlockContacts& found, std::size_t begin, std::size_t end,
-                           double worst_overlap) {
+                           std::size_t prefetch_end, double worst_overlap) {
   constexpr bool with_rolling = Model::has_rolling;
   // The partners' data of a block kPrefetchAhead ahead, asked for a few arrays before each of
   // the block's phases: about a hundred requests at once overran the core's miss buffers (the
   // 1.46 M-particle bed ran 14 % slower with them all before the first phase).
-  const std::size_t ahead = std::min(begin + kPrefetchAhead, p.size());
-  const std::size_t ahead_end = std::min(end + kPrefetchAhead, p.size());
+  const std::size_t ahead = std::min(begin + kPrefetchAhead, prefetch_end);
+  const std::size_t ahead_end = std::min(end + kPrefetchAhead, prefetch_end);
   const auto prefetch = [&](const auto& values) {  // one request per cache line
     if (ahead >= ahead_end) return;
     const char* from = reinterpret_cast<const char*>(values.data() + ahead);
@@ -285,7 +288,8 @@ double evaluate_pairs(Particles& p, const ContactTable& table, double dt, Neighb
   BlockContacts found;
   blocks.run([&](std::size_t begin, std::size_t end) {
     worst_overlap = evaluate_pair_block<Model, conduct, order>(
-        p, table, dt, list, out, conductance, gravity, found, begin, end, worst_overlap);
+        p, table, dt, list, out, conductance, gravity, found, begin, end, blocks.share_end(begin),
+        worst_overlap);
   });
 #pragma omp barrier
   return worst_overlap;

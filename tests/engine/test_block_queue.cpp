@@ -56,3 +56,16 @@ TEST(BlockQueue, AThreadStartsOnTheBlocksOfItsOwnShare) {
   });
   EXPECT_EQ(order, (std::vector<std::size_t>{0, 1, 2, 3, 7, 6, 5, 4}));
 }
+
+TEST(BlockQueue, AParticleKnowsWhereItsShareEnds) {
+  BlockQueue queue;
+  queue.reset(1001, 64, 3);  // shares [0, 334), [334, 668), [668, 1001)
+  EXPECT_EQ(queue.share_end(0), 334u);
+  EXPECT_EQ(queue.share_end(333), 334u);
+  EXPECT_EQ(queue.share_end(334), 668u);
+  EXPECT_EQ(queue.share_end(667), 668u);
+  EXPECT_EQ(queue.share_end(668), 1001u);
+  EXPECT_EQ(queue.share_end(1000), 1001u);
+  queue.reset(1001, 64, 1);
+  EXPECT_EQ(queue.share_end(500), 1001u);
+}
