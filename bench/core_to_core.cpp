@@ -16,6 +16,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -35,16 +36,16 @@ struct alignas(64) Line {
 /// Nanoseconds per round trip over `trips` round trips between cores `first` and `second`.
 double round_trip_ns(int first, int second, std::uint64_t trips) {
   Line line;
-  bool pinned = true;
+  bool partner_pinned = false;  // written by the partner only, read after the join
   std::thread partner([&] {
-    pinned = pin_to(second) && pinned;
+    partner_pinned = pin_to(second);
     for (std::uint64_t k = 1; k <= trips; ++k) {
       while (line.value.load(std::memory_order_acquire) != 2 * k - 1) {
       }
       line.value.store(2 * k, std::memory_order_release);
     }
   });
-  if (!pin_to(first)) pinned = false;
+  const bool pinned = pin_to(first);
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 1; k <= trips; ++k) {
     line.value.store(2 * k - 1, std::memory_order_release);
@@ -53,7 +54,8 @@ double round_trip_ns(int first, int second, std::uint64_t trips) {
   }
   const auto stop = std::chrono::steady_clock::now();
   partner.join();
-  if (!pinned) throw std::runtime_error("could not pin the threads to the cores asked for");
+  if (!pinned || !partner_pinned)
+    throw std::runtime_error("could not pin the threads to the cores asked for");
   return std::chrono::duration<double, std::nano>(stop - start).count() /
          static_cast<double>(trips);
 }
@@ -66,12 +68,22 @@ int main(int argc, char** argv) {
   int second = 1;
   std::uint64_t trips = 200000;
   int repeats = 5;
-  app.add_option("--cores", first, "the first core")->check(CLI::NonNegativeNumber);
+  app.add_option("--from", first, "the first core")->check(CLI::NonNegativeNumber);
   app.add_option("--to", second, "the second core")->check(CLI::NonNegativeNumber);
   app.add_option("--trips", trips, "round trips per measurement")->check(CLI::PositiveNumber);
   app.add_option("--repeats", repeats, "measurements; the median is printed")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  const auto cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (cores > 0 && (first >= cores || second >= cores)) {
+    fmt::print(stderr, "error: --from and --to must be below the machine's {} cores\n", cores);
+    return 2;
+  }
+  if (first == second) {
+    // Two threads spinning on one core would pass the line only when the scheduler swaps them.
+    fmt::print(stderr, "error: --from and --to must be two different cores (both {})\n", first);
+    return 2;
+  }
   try {
     std::vector<double> times;
     for (int r = 0; r < repeats; ++r) times.push_back(round_trip_ns(first, second, trips));
