@@ -8,8 +8,6 @@
 // may sit on cores that share a last-level cache one minute and on cores that do not the next.
 
 #include <fmt/core.h>
-#include <pthread.h>
-#include <sched.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -20,14 +18,9 @@
 #include <thread>
 #include <vector>
 
-namespace {
+#include "cores.hpp"
 
-bool pin_to(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  CPU_SET(cpu, &set);
-  return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
-}
+namespace {
 
 struct alignas(64) Line {
   std::atomic<std::uint64_t> value{0};
@@ -38,14 +31,14 @@ double round_trip_ns(int first, int second, std::uint64_t trips) {
   Line line;
   bool partner_pinned = false;  // written by the partner only, read after the join
   std::thread partner([&] {
-    partner_pinned = pin_to(second);
+    partner_pinned = dmls::bench::pin_to({second});
     for (std::uint64_t k = 1; k <= trips; ++k) {
       while (line.value.load(std::memory_order_acquire) != 2 * k - 1) {
       }
       line.value.store(2 * k, std::memory_order_release);
     }
   });
-  const bool pinned = pin_to(first);
+  const bool pinned = dmls::bench::pin_to({first});
   const auto start = std::chrono::steady_clock::now();
   for (std::uint64_t k = 1; k <= trips; ++k) {
     line.value.store(2 * k - 1, std::memory_order_release);
@@ -74,10 +67,13 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "measurements; the median is printed")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  const auto cores = static_cast<int>(std::thread::hardware_concurrency());
-  if (cores > 0 && (first >= cores || second >= cores)) {
-    fmt::print(stderr, "error: --from and --to must be below the machine's {} cores\n", cores);
-    return 2;
+  const std::vector<int> cores = dmls::bench::allowed_cores();
+  for (const int core : {first, second}) {
+    if (std::find(cores.begin(), cores.end(), core) == cores.end()) {
+      fmt::print(stderr, "error: core {} is not one this process may run on ({} of them)\n", core,
+                 cores.size());
+      return 2;
+    }
   }
   if (first == second) {
     // Two threads spinning on one core would pass the line only when the scheduler swaps them.

@@ -15,7 +15,6 @@
 
 #include <fmt/format.h>
 #include <omp.h>
-#include <sched.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -27,6 +26,7 @@
 #include <vector>
 
 #include "benchmark_powder.hpp"
+#include "cores.hpp"
 #include "engine/dem_system.hpp"
 #include "engine/io/particle_csv.hpp"
 #include "engine/openmp_wait.hpp"
@@ -130,26 +130,6 @@ void print_speedups(const std::vector<std::vector<double>>& one, const std::vect
              quartiles(of_fastest));
 }
 
-/// The cores this process may run on.
-std::vector<int> allowed_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cores;
-  if (sched_getaffinity(0, sizeof(set), &set) != 0) return cores;
-  for (int c = 0; c < CPU_SETSIZE; ++c) {
-    if (CPU_ISSET(c, &set)) cores.push_back(c);
-  }
-  return cores;
-}
-
-/// Pins the calling thread to `cores`; returns false if the system refused.
-bool pin_to(const std::vector<int>& cores) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  for (const int c : cores) CPU_SET(c, &set);
-  return sched_setaffinity(0, sizeof(set), &set) == 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,7 +177,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   omp_set_num_threads(threads);
-  const std::vector<int> cores = allowed_cores();
+  const std::vector<int> cores = dmls::bench::allowed_cores();
   if (paired && cores.size() < static_cast<std::size_t>(threads)) {
     std::fprintf(stderr, "--paired: %d threads but %zu cores to pin one-thread runs to\n", threads,
                  cores.size());
@@ -239,13 +219,13 @@ int main(int argc, char** argv) {
       omp_set_num_threads(1);
       one_thread_rates.emplace_back();
       for (int c = 0; c < threads; ++c) {
-        if (!pin_to({cores[static_cast<std::size_t>(c)]})) {
+        if (!dmls::bench::pin_to({cores[static_cast<std::size_t>(c)]})) {
           std::fprintf(stderr, "--paired: cannot pin to core %d\n", cores[c]);
           return 2;
         }
         one_thread_rates.back().push_back(rate(segment_steps, timed_seconds(segment_steps)));
       }
-      pin_to(cores);
+      dmls::bench::pin_to(cores);
       omp_set_num_threads(threads);
     }
     const double segment_seconds = timed_seconds(segment_steps);
