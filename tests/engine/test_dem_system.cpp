@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -156,6 +157,30 @@ TEST(DemSystem, TheNearSkinChangesTheCostNotTheTrajectory) {
     positions.push_back(system.particles().position);
   }
   expect_identical(positions);
+}
+
+TEST(DemSystem, TheSkinChangesTheCostAndTheTrajectoryOnlyAtRounding) {
+  // A wider skin rebuilds the lists less often. The pairs that touch are the same; what differs
+  // is the order the particles are in after each build (they are reordered every 20 builds),
+  // and with it the order their forces are summed in: rounding, not physics.
+  std::vector<std::map<std::int64_t, Vec3>> by_id;
+  std::vector<std::size_t> builds;
+  for (const double skin : {7.5e-6, 30e-6}) {
+    DemSettings settings = settling_settings();
+    settings.skin = skin;
+    DemSystem system = falling_bed(settings);
+    system.run(600);
+    EXPECT_GT(system.contacts(), 1000u);
+    builds.push_back(system.neighbors().builds());
+    std::map<std::int64_t, Vec3>& positions = by_id.emplace_back();
+    const Particles& p = system.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) positions[p.id[i]] = p.position[i];
+  }
+  EXPECT_LT(builds[1], builds[0]);
+  ASSERT_EQ(by_id[0].size(), by_id[1].size());
+  double largest = 0.0;
+  for (const auto& [id, at] : by_id[0]) largest = std::max(largest, norm(at - by_id[1].at(id)));
+  EXPECT_LT(largest, 1e-15) << "m, of 30 um spheres (3.6e-18 m on this machine)";
 }
 
 TEST(DemSystem, ANearSkinFractionOutsideZeroToOneIsRefused) {
