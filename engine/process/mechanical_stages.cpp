@@ -110,10 +110,11 @@ void ProcessRun::deposit(const DepositSpec& s, StageReport& report) {
   const auto not_poured = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), false));
   particles_.keep_only(keep);
   walls.insert(walls.end(), fixtures.begin(), fixtures.end());
+  // Sampled before the particles move into the system: the stage's first row is the whole pour.
+  begin_sampling(report.type, s.max_duration);
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
   if (governor_) system.set_governor(*governor_);
   const double fall = std::sqrt(2.0 * height / std::max(spec_.gravity, 1e-12));
-  begin_sampling(report.type, s.max_duration);
   settle(system, s.settle_speed, fall, s.max_duration, report);
   report.note = fmt::format("poured {} particles{}; {}", poured.count - not_poured,
                             not_poured > 0 ? fmt::format(" ({} more fell inside the fixed walls "
@@ -142,9 +143,9 @@ void ProcessRun::recoat(const RecoatSpec& s, StageReport& report) {
   add_fixed_mesh_walls(spec_, walls);
   const DemSettings settings = mechanics_settings(FarWall::overflow_edge);
   mechanics_opening_ = ledger_;
+  begin_sampling(report.type, sweep + s.max_settle);  // before the particles move, as a deposit's
   DemSystem system(std::move(particles_), spec_.materials, std::move(walls), settings);
   if (governor_) system.set_governor(*governor_);
-  begin_sampling(report.type, sweep + s.max_settle);
   advance_mechanics(system, sweep, report);
   settle(system, s.settle_speed, 0.0, s.max_settle, report);
   system.remove_particles(

@@ -104,6 +104,40 @@ TEST(ProcessRun, ARingBeamOnAMadeBedClosesTheEnergyBooks) {
   expect_surface_books_close(run);
 }
 
+/// Records each sample's time, stage and particle count.
+struct StageSampleRecorder : ProcessObserver {
+  struct Sample {
+    double time;
+    std::string stage;
+    std::size_t particles;
+  };
+  std::vector<Sample> samples;
+  std::vector<StageReport> reports;
+  void sample(const ProcessState& s) override {
+    samples.push_back({s.time, std::string(s.stage_type), s.particles.size()});
+  }
+  void stage_finished(const ProcessState&, const StageReport& r) override { reports.push_back(r); }
+};
+
+TEST(ProcessRun, EveryStageIsSampledAtItsStartWithTheWholeBed) {
+  // The mechanical stages hand their particles to a DemSystem; a sample taken after that saw
+  // none, and the time series of each deposit and recoat began an interval late.
+  StageSampleRecorder recorder;
+  ProcessRun run(small_bed(SourceKind::gaussian), recorder);
+  run.run_all();
+  ASSERT_EQ(recorder.reports.size(), 4u);
+  std::size_t bed = 0;  // particles at the stage's start: the pour, then what each stage left
+  for (const StageReport& stage : recorder.reports) {
+    const auto first = std::find_if(recorder.samples.begin(), recorder.samples.end(),
+                                    [&](const auto& s) { return s.stage == stage.type; });
+    ASSERT_NE(first, recorder.samples.end()) << stage.type;
+    EXPECT_EQ(first->time, stage.start_time) << stage.type;
+    if (stage.type == "deposit") bed = stage.particles;  // nothing leaves during a pour
+    EXPECT_EQ(first->particles, bed) << stage.type;
+    bed = stage.particles;
+  }
+}
+
 /// Records the hottest particle and the mean temperature at every sample.
 struct CoolingRecorder : ProcessObserver {
   struct Sample {
