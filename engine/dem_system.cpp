@@ -107,6 +107,7 @@ ListState DemSystem::finish_step(ListState lists, bool and_next) {
   if (lists == ListState::stale) {
     rebuild();
   } else {
+    if (lists == ListState::departed) drop_departures();
     // A moving wall (a recoater blade) needs new candidates; the particles' lists do not.
     if (wall_candidates_.moved_half_skin(walls_, time_, neighbors_.skin())) {
       // A particle stays within half the skin of where it was at the build, so from now on it
@@ -139,7 +140,8 @@ FirstHalfKick DemSystem::first_half() {
   const double skin = neighbors_.skin();
   const double near_skin = neighbors_.near_skin();
   return {particles_,          neighbors_.built_positions(), neighbors_.selected_positions(),
-          settings_.time_step, 0.25 * skin * skin,           0.25 * near_skin * near_skin};
+          settings_.time_step, 0.25 * skin * skin,           0.25 * near_skin * near_skin,
+          settings_.domain};
 }
 
 bool DemSystem::reset_integration_blocks() {
@@ -380,9 +382,22 @@ std::string DemSystem::deepest_overlap_site() const {
   return site;
 }
 
-void DemSystem::rebuild() {
-  std::vector<std::int64_t> slots = remove_where(
+std::vector<std::int64_t> DemSystem::remove_departures() {
+  return remove_where(
       [&](std::size_t i) { return !settings_.domain.contains(particles_.position[i]); });
+}
+
+void DemSystem::drop_departures() {
+  const std::size_t before = particles_.size();
+  const std::vector<std::int64_t> kept = remove_departures();
+  if (particles_.size() == before) return;
+  neighbors_.drop(particles_, kept);
+  wall_candidates_.drop(kept);
+  reset_pair_forces();
+}
+
+void DemSystem::rebuild() {
+  std::vector<std::int64_t> slots = remove_departures();
   if (settings_.rebuilds_between_sorts > 0 &&
       neighbors_.builds() % static_cast<std::size_t>(settings_.rebuilds_between_sorts) == 0) {
     const std::vector<std::int64_t> sorted = sort_spatially();

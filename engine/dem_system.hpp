@@ -27,6 +27,7 @@
 
 #include "engine/contact/contact_coefficients.hpp"
 #include "engine/contact/granular_model.hpp"
+#include "engine/domain.hpp"
 #include "engine/energy_budget.hpp"
 #include "engine/material.hpp"
 #include "engine/neighbor_list.hpp"
@@ -43,18 +44,6 @@
 #include "engine/walls/wall.hpp"
 
 namespace dmls::engine {
-
-/// An axis-aligned box; particles whose centre leaves it are removed.
-struct Domain {
-  Vec3 low{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-           -std::numeric_limits<double>::infinity()};
-  Vec3 high{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-            std::numeric_limits<double>::infinity()};
-  bool contains(const Vec3& p) const {
-    return p.x >= low.x && p.x <= high.x && p.y >= low.y && p.y <= high.y && p.z >= low.z &&
-           p.z <= high.z;
-  }
-};
 
 struct DemSettings {
   double time_step = 1e-7;
@@ -186,6 +175,12 @@ class DemSystem {
   void check_conduction_inputs() const;
   void check_thermal_step() const;
   void rebuild();
+  /// Removes the particles outside the domain (departures()); the slot map of remove_where.
+  std::vector<std::int64_t> remove_departures();
+  /// Removes the particles that left the domain in the last step from the particles and the
+  /// lists, without a build (NeighborList::drop): a recoat's overflow takes thousands, one or a
+  /// few at a time, and a build for each cost more than the sweep itself.
+  void drop_departures();
   /// Builds the neighbour list, pair slots and wall candidates; `slots` maps new to old indices.
   void build_lists(const std::vector<std::int64_t>& slots);
   /// Fresh pair slots for the near list just built or selected.

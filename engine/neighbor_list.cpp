@@ -23,6 +23,35 @@ void NeighborList::build(const Particles& particles,
   select_near(particles, previous_slot);
 }
 
+void NeighborList::drop(const Particles& particles, const std::vector<std::int64_t>& kept) {
+  const std::size_t before = built_positions_.size();
+  const std::size_t n = kept.size();
+  if (particles.size() != n || candidate_first_.size() != before + 1) {
+    throw std::logic_error("NeighborList::drop: the kept particles do not match the lists");
+  }
+  std::vector<std::int64_t> new_of_old(before, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    new_of_old[static_cast<std::size_t>(kept[i])] = std::int64_t(i);
+  std::vector<std::uint32_t> first(n + 1, 0);
+  std::vector<std::uint32_t> partners;
+  partners.reserve(candidate_partner_.size());
+  std::vector<Vec3> built(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto old = static_cast<std::size_t>(kept[i]);
+    // Removal keeps the order, so the renumbered partners stay ascending.
+    for (std::uint32_t c = candidate_first_[old]; c < candidate_first_[old + 1]; ++c) {
+      const std::int64_t j = new_of_old[candidate_partner_[c]];
+      if (j >= 0) partners.push_back(static_cast<std::uint32_t>(j));
+    }
+    first[i + 1] = static_cast<std::uint32_t>(partners.size());
+    built[i] = built_positions_[old];
+  }
+  candidate_first_ = std::move(first);
+  candidate_partner_ = std::move(partners);
+  built_positions_ = std::move(built);
+  select_near(particles, kept);
+}
+
 void NeighborList::select_near(const Particles& particles,
                                const std::vector<std::int64_t>& previous_slot) {
   if (candidate_first_.size() != particles.size() + 1) {

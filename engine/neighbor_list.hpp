@@ -37,6 +37,11 @@ class NeighborList {
   /// Re-selects the near list from the candidates (same particle indices), carrying the history;
   /// std::logic_error if the particles were added or removed since the last build.
   void select_near(const Particles& particles) { select_near(particles, {}); }
+  /// Drops removed particles from both lists without a build: `kept[i]` is the index particle i
+  /// had before the removal (ascending). The candidates stay those of the last build, renumbered,
+  /// and still hold every pair that can touch until the next build; the near list is re-selected
+  /// from them with its history. O(candidates), where a build searches the cell grid.
+  void drop(const Particles& particles, const std::vector<std::int64_t>& kept);
 
   /// Positions at the last build: the candidates are stale once a particle moved half the skin.
   const std::vector<Vec3>& built_positions() const { return built_positions_; }

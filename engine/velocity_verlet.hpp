@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "engine/domain.hpp"
 #include "engine/particles.hpp"
 #include "engine/thermal/particle_heat.hpp"
 #include "engine/vec3.hpp"
@@ -22,8 +23,9 @@
 namespace dmls::engine {
 
 /// How the neighbour lists stand after particles moved, ordered from fresh to stale: of several
-/// particles' states, the largest applies.
-enum class ListState { current = 0, near_stale = 1, stale = 2 };
+/// particles' states, the largest applies. `departed`: some particle left the domain, and the
+/// lists lose it (cheaper than a build, which `stale` needs and which removes it as well).
+enum class ListState { current = 0, near_stale = 1, departed = 2, stale = 3 };
 
 /// What an integration pass found: the lists' state after the drift (a ListState's value) and
 /// the first particles (by index) that were not finite or too fast (the particle count if none).
@@ -34,7 +36,7 @@ struct IntegrationCheck {
 };
 
 /// The first half kick and the drift of one particle, and how the lists stand after it moved:
-/// ListState's values 0 (current), 1 (near list stale) or 2 (stale).
+/// a ListState's value.
 struct FirstHalfKick {
   Particles& p;
   const std::vector<Vec3>& built;     ///< positions at the neighbour list's build
@@ -42,15 +44,19 @@ struct FirstHalfKick {
   double dt;
   double limit;       ///< (skin / 2)^2
   double near_limit;  ///< (near skin / 2)^2
+  const Domain& domain;
 
   [[gnu::always_inline]] int operator()(std::size_t i) const {
     const double h = 0.5 * dt;
     p.velocity[i] += p.force[i] * (h / p.mass[i]);
     p.angular_velocity[i] += p.torque[i] * (h / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
-    return norm2(p.position[i] - built[i]) > limit           ? 2
-           : norm2(p.position[i] - selected[i]) > near_limit ? 1
-                                                             : 0;
+    const ListState state = norm2(p.position[i] - built[i]) > limit ? ListState::stale
+                            : !domain.contains(p.position[i])       ? ListState::departed
+                            : norm2(p.position[i] - selected[i]) > near_limit
+                                ? ListState::near_stale
+                                : ListState::current;
+    return static_cast<int>(state);
   }
 };
 

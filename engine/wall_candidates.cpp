@@ -30,15 +30,45 @@ void WallCandidates::find(const std::vector<Wall>& walls, const Particles& p, do
       if (near[i]) candidates_[w].push_back(static_cast<std::uint32_t>(i));
     }
   }
-  // The history follows its particles: old index -> new index.
-  std::vector<std::int64_t> new_of_old(slots.empty() ? p.size() : 0);
-  std::iota(new_of_old.begin(), new_of_old.end(), std::int64_t{0});
+  carry_history(walls, old_candidates, new_of_old(slots, p.size()));
+}
+
+void WallCandidates::drop(const std::vector<std::int64_t>& kept) {
+  const std::vector<std::int64_t> renumbered = new_of_old(kept, 0);
+  std::vector<std::vector<std::uint32_t>> old_candidates = candidates_;
+  for (std::vector<std::uint32_t>& list : candidates_) {
+    std::vector<std::uint32_t> left;
+    for (const std::uint32_t i : list) {
+      if (i < renumbered.size() && renumbered[i] >= 0) {
+        left.push_back(static_cast<std::uint32_t>(renumbered[i]));
+      }
+    }
+    list = std::move(left);
+  }
+  // A drop keeps the walls' kinds, and with them their slots per candidate.
+  for (std::size_t w = 0; w < history_.size(); ++w) {
+    history_[w] =
+        history_[w].carried(old_candidates[w], candidates_[w], renumbered, history_[w].slots());
+  }
+}
+
+std::vector<std::int64_t> WallCandidates::new_of_old(const std::vector<std::int64_t>& slots,
+                                                     std::size_t count) {
+  // Old index -> new index; empty slots: unchanged indices.
+  std::vector<std::int64_t> map(slots.empty() ? count : 0);
+  std::iota(map.begin(), map.end(), std::int64_t{0});
   for (std::size_t i = 0; i < slots.size(); ++i) {
     if (slots[i] < 0) continue;
     const auto old = static_cast<std::size_t>(slots[i]);
-    if (old >= new_of_old.size()) new_of_old.resize(old + 1, -1);
-    new_of_old[old] = static_cast<std::int64_t>(i);
+    if (old >= map.size()) map.resize(old + 1, -1);
+    map[old] = static_cast<std::int64_t>(i);
   }
+  return map;
+}
+
+void WallCandidates::carry_history(const std::vector<Wall>& walls,
+                                   const std::vector<std::vector<std::uint32_t>>& old_candidates,
+                                   const std::vector<std::int64_t>& new_of_old) {
   history_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const int touches = visit_geometry(walls[w], [](const auto& geometry) {

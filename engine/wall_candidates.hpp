@@ -23,6 +23,10 @@ class WallCandidates {
   /// new; empty: unchanged).
   void find(const std::vector<Wall>& walls, const Particles& p, double time, double reach,
             const std::vector<std::int64_t>& slots);
+  /// Drops removed particles from every wall's candidates, renumbered, with their history:
+  /// `kept[i]` is the index particle i had before the removal (ascending). The others stay
+  /// candidates as long as they would have.
+  void drop(const std::vector<std::int64_t>& kept);
   /// Whether a wall has moved more than half of `skin` since its candidates were found.
   bool moved_half_skin(const std::vector<Wall>& walls, double time, double skin) const;
 
@@ -35,6 +39,14 @@ class WallCandidates {
   std::size_t active_contacts() const;
 
  private:
+  /// Each old particle index's new one (-1: gone) from `slots` (new -> old; empty: the `count`
+  /// indices unchanged).
+  static std::vector<std::int64_t> new_of_old(const std::vector<std::int64_t>& slots,
+                                              std::size_t count);
+  void carry_history(const std::vector<Wall>& walls,
+                     const std::vector<std::vector<std::uint32_t>>& old_candidates,
+                     const std::vector<std::int64_t>& new_of_old);
+
   std::vector<std::vector<std::uint32_t>> candidates_;  ///< per wall, ascending particle index
   std::vector<Vec3> offsets_at_find_;                   ///< per wall
   std::vector<WallContacts> history_;                   ///< per wall, per candidate

@@ -53,6 +53,8 @@ class WallContacts {
 
   /// The contacts of the previous step.
   std::size_t active() const;
+  /// Contacts each candidate has room for.
+  int slots() const { return static_cast<int>(slots_); }
 
  private:
   std::size_t slots_ = 0;

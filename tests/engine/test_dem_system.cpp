@@ -267,23 +267,27 @@ TEST(DemSystem, ARunStopsAtTheStepAndParticleThatStepByStepStopsAt) {
   EXPECT_EQ(overlap, blow_up_message(true, true));
 }
 
-TEST(DemSystem, ParticlesLeavingTheDomainAreRemovedAndTimeStamped) {
-  Particles p;
-  p.add({{0, 0, 0}, {0, 0, -1.0}, {}, 15e-6, 7800.0, 0, 300.0});
-  p.add({{1e-3, 0, 0}, {}, {}, 15e-6, 7800.0, 0, 300.0});
-  DemSettings settings;
-  settings.time_step = 1e-6;
-  settings.gravity = {};
-  settings.skin = 10e-6;
-  settings.domain.low.z = -1e-4;
-  DemSystem system(std::move(p), {soft_steel()}, {}, settings);
-  system.run(200);
-  ASSERT_EQ(system.departures().size(), 1u);
-  EXPECT_EQ(system.departures()[0].id, 1);
-  // It crosses z = -1e-4 at t = 1e-4 s; removal waits for the next list rebuild (skin / 2).
-  EXPECT_GE(system.departures()[0].time, 1e-4);
-  EXPECT_LE(system.departures()[0].time, 1e-4 + 5e-6 / 1.0 + 1e-6);
-  EXPECT_EQ(system.particles().size(), 1u);
+TEST(DemSystem, ParticlesLeavingTheDomainAreRemovedAtTheStepTheyLeaveWhateverTheSkin) {
+  // Particle 1 falls at 1 m/s from z = 0 and crosses z = -1e-4 at t = 1e-4 s, in step 100 or
+  // 101 (rounding). With the larger skin the lists are rebuilt only every 36 steps; removal
+  // waiting for a rebuild would come at step 108.
+  for (const double skin : {10e-6, 70e-6}) {
+    Particles p;
+    p.add({{0, 0, 0}, {0, 0, -1.0}, {}, 15e-6, 7800.0, 0, 300.0});
+    p.add({{1e-3, 0, 0}, {}, {}, 15e-6, 7800.0, 0, 300.0});
+    DemSettings settings;
+    settings.time_step = 1e-6;
+    settings.gravity = {};
+    settings.skin = skin;
+    settings.domain.low.z = -1e-4;
+    DemSystem system(std::move(p), {soft_steel()}, {}, settings);
+    system.run(200);
+    ASSERT_EQ(system.departures().size(), 1u) << "skin " << skin;
+    EXPECT_EQ(system.departures()[0].id, 1);
+    EXPECT_GE(system.departures()[0].time, 1e-4 - 1e-12) << "skin " << skin;
+    EXPECT_LE(system.departures()[0].time, 1.01e-4 + 1e-12) << "skin " << skin;
+    EXPECT_EQ(system.particles().size(), 1u);
+  }
 }
 
 /// Two spheres at rest on an incline below their sliding angle, far apart: ids 1 and 2.
@@ -307,6 +311,35 @@ Vec3 position_of(const DemSystem& system, std::int64_t id) {
   const auto at = std::find(p.id.begin(), p.id.end(), id);
   EXPECT_NE(at, p.id.end()) << "no particle " << id;
   return at == p.id.end() ? Vec3{} : p.position[static_cast<std::size_t>(at - p.id.begin())];
+}
+
+TEST(DemSystem, ADepartureLeavesTheOthersAsIfItHadNeverBeen) {
+  // Two spheres held on an incline by their wall contacts' shear history, and a third far above
+  // them that drifts out of the domain's +x face without moving half the skin: the lists lose it
+  // without a build, and the two go on bit for bit as without it.
+  const auto incline = [](bool with_leaver) {
+    DemSystem alone = spheres_on_incline();
+    Particles p = alone.particles();
+    DemSettings settings = alone.settings();
+    settings.domain.high.x = 2e-3;
+    if (with_leaver) p.add({{2e-3 - 0.5e-6, 0, 1e-3}, {1e-3, 0, 0}, {}, 15e-6, 7800.0, 0, 300.0});
+    Material m = soft_steel();
+    m.friction = 0.5;
+    m.rolling_friction = 0.2;
+    std::vector<Wall> floor{{PlaneWall({0, 0, 0}, {0, 0, 1}), {}, kForever, 0}};
+    return DemSystem(std::move(p), {m}, std::move(floor), settings);
+  };
+  DemSystem without = incline(false);
+  DemSystem with = incline(true);
+  without.run(4000);
+  with.run(4000);
+  ASSERT_EQ(with.departures().size(), 1u);
+  EXPECT_EQ(with.departures()[0].id, 3);
+  EXPECT_EQ(with.neighbors().builds(), without.neighbors().builds()) << "no build for it";
+  for (const std::int64_t id : {1, 2}) {
+    EXPECT_TRUE(position_of(with, id) == position_of(without, id)) << "particle " << id;
+  }
+  EXPECT_EQ(with.wall_contacts(), 2u);
 }
 
 TEST(DemSystem, RemovedParticlesDepartAndTheOthersKeepTheirContacts) {

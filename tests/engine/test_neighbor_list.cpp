@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "engine/neighbor_list.hpp"
 
@@ -108,6 +110,49 @@ TEST(NeighborList, ASelectionForOtherParticlesThanTheBuildIsRefused) {
   list.build(p);
   p.add({{1e-3, 1e-3, 1e-3}, {}, {}, 10e-6, 7800.0, 0, 300.0});
   EXPECT_THROW(list.select_near(p), std::logic_error);
+}
+
+TEST(NeighborList, ADropIsTheBuildOfTheKeptParticlesWithTheirHistory) {
+  Particles p = cloud();
+  NeighborList list(8e-6, 2e-6);
+  list.build(p);
+  // History tagged by the particles' ids (their indices now), to find it after renumbering.
+  for (std::size_t s = 0; s < list.pairs(); ++s) {
+    list.shear[s] = {1e-9 * static_cast<double>(p.id[list.owner[s]]),
+                     1e-9 * static_cast<double>(p.id[list.partner[s]]), 0.0};
+  }
+  // Every third particle leaves; the rest move by less than half the skin.
+  std::vector<bool> keep(p.size());
+  std::vector<std::int64_t> kept;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    keep[i] = i % 3 != 1;
+    if (keep[i]) kept.push_back(static_cast<std::int64_t>(i));
+  }
+  p.keep_only(keep);
+  for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += Vec3{i % 2 ? 1e-6 : -1e-6, 0.0, 0.0};
+  list.drop(p, kept);
+
+  // The candidates: those of the build among the kept particles, renumbered.
+  Particles at_build = cloud();
+  at_build.keep_only(keep);
+  EXPECT_EQ(candidate_pairs(list), brute_force(at_build, 8e-6));
+  EXPECT_EQ(near_pairs(list), brute_force(p, 2e-6));
+  EXPECT_EQ(list.builds(), 1u) << "a drop is not a build";
+  ASSERT_EQ(list.built_positions().size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_TRUE(list.built_positions()[i] == at_build.position[i]);
+  }
+  std::size_t carried = 0;
+  for (std::size_t s = 0; s < list.pairs(); ++s) {
+    const Vec3 tag{1e-9 * static_cast<double>(p.id[list.owner[s]]),
+                   1e-9 * static_cast<double>(p.id[list.partner[s]]), 0.0};
+    // A pair within the near reach now was within it at the build too, or it is new.
+    if (list.shear[s] == Vec3{}) continue;
+    EXPECT_TRUE(list.shear[s] == tag) << "pair slot " << s;
+    ++carried;
+  }
+  EXPECT_GT(carried, list.pairs() / 2);
+  EXPECT_THROW(list.drop(p, {0, 1}), std::logic_error);
 }
 
 TEST(NeighborList, ANearSkinLargerThanTheSkinIsTheSkin) {
