@@ -73,13 +73,17 @@ inline double poured_solid_volume(const BedSpec& bed, const DepositSpec& deposit
 }
 
 /// A blade whose lower edge is at the layer height sweeps the bed along +x and pushes what lies
-/// above it over the far wall; then the bed settles (same criterion as deposit).
+/// above it over the far wall; then the bed settles until it is at rest: the RMS particle speed
+/// below settle_speed, or max_settle has passed.
 struct RecoatSpec {
   double blade_speed = kUnset;  ///< m/s
-  /// Looser than a deposit's: a few surface particles keep rolling on a frictional bed without
-  /// rolling resistance long after the sweep.
-  double settle_speed = 2e-3;
-  double max_settle = 0.01;
+  /// The bed the thermal stages freeze must be at rest: what the blade left last (near the
+  /// overflow edge) keeps compacting for milliseconds. On the reference bed (30 um, 12,000
+  /// particles) the contact count rises by 17 % from an RMS speed of 2 mm/s to 0.2 mm/s (reached
+  /// 10.6 ms after the sweep) and by 1 % more up to 25 ms, where the few rattlers left keep the
+  /// RMS speed near 0.1 mm/s (docs/process-model.md, "The DMLS cycle").
+  double settle_speed = 2e-4;
+  double max_settle = 0.05;
 };
 
 /// How a wall the input adds (MeshWallSpec) moves.

@@ -25,18 +25,20 @@ namespace {
 constexpr std::int64_t kProbeSteps = 600;
 
 /// The steps of a bed's mechanics: the powder's fall from the insertion height (2.6 layers,
-/// engine/process/mechanical_stages.cpp) and the blade's sweep over the bed, each followed by
-/// about 5 ms of settling (what the reference bed needs to come to rest).
+/// engine/process/mechanical_stages.cpp) and about 5 ms of the heap's settling, then the blade's
+/// sweep over the bed and the 10 ms the bed needs after it to come to rest (the reference bed:
+/// 9.7-10.6 ms, docs/process-model.md).
 double mechanics_steps(const engine::ProcessSpec& s) {
-  constexpr double kSettling = 0.005;
+  constexpr double kDepositSettling = 0.005;
+  constexpr double kRecoatSettling = 0.010;
   const double fall = std::sqrt(2.0 * 2.6 * s.bed.layer_thickness / s.gravity);
   double sweep = 0.0;
   for (const engine::StageSpec& stage : s.stages) {
     if (const auto* recoat = std::get_if<engine::RecoatSpec>(&stage)) {
-      sweep = s.bed.length / recoat->blade_speed + kSettling;
+      sweep = s.bed.length / recoat->blade_speed + kRecoatSettling;
     }
   }
-  return (fall + kSettling + sweep) / s.mechanics_step;
+  return (fall + kDepositSettling + sweep) / s.mechanics_step;
 }
 
 /// The bed's poured particles, of its powder's mean volume, on a cubic lattice over the bed's
