@@ -6,6 +6,7 @@
 
 #include "engine/cell_grid.hpp"
 #include "engine/parallel.hpp"
+#include "engine/slot_map.hpp"
 
 namespace dmls::engine {
 
@@ -29,9 +30,8 @@ void NeighborList::drop(const Particles& particles, const std::vector<std::int64
   if (particles.size() != n || candidate_first_.size() != before + 1) {
     throw std::logic_error("NeighborList::drop: the kept particles do not match the lists");
   }
-  std::vector<std::int64_t> new_of_old(before, -1);
-  for (std::size_t i = 0; i < n; ++i)
-    new_of_old[static_cast<std::size_t>(kept[i])] = std::int64_t(i);
+  std::vector<std::int64_t> new_of_old = new_index_of_old(kept, 0);
+  new_of_old.resize(before, -1);
   std::vector<std::uint32_t> first(n + 1, 0);
   std::vector<std::uint32_t> partners;
   partners.reserve(candidate_partner_.size());

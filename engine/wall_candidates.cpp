@@ -1,8 +1,7 @@
 #include "wall_candidates.hpp"
 
-#include <numeric>
-
 #include "engine/parallel.hpp"
+#include "engine/slot_map.hpp"
 #include "engine/walls/wall_touch.hpp"
 
 namespace dmls::engine {
@@ -30,11 +29,11 @@ void WallCandidates::find(const std::vector<Wall>& walls, const Particles& p, do
       if (near[i]) candidates_[w].push_back(static_cast<std::uint32_t>(i));
     }
   }
-  carry_history(walls, old_candidates, new_of_old(slots, p.size()));
+  carry_history(walls, old_candidates, new_index_of_old(slots, p.size()));
 }
 
 void WallCandidates::drop(const std::vector<std::int64_t>& kept) {
-  const std::vector<std::int64_t> renumbered = new_of_old(kept, 0);
+  const std::vector<std::int64_t> renumbered = new_index_of_old(kept, 0);
   std::vector<std::vector<std::uint32_t>> old_candidates = candidates_;
   for (std::vector<std::uint32_t>& list : candidates_) {
     std::vector<std::uint32_t> left;
@@ -50,20 +49,6 @@ void WallCandidates::drop(const std::vector<std::int64_t>& kept) {
     history_[w] =
         history_[w].carried(old_candidates[w], candidates_[w], renumbered, history_[w].slots());
   }
-}
-
-std::vector<std::int64_t> WallCandidates::new_of_old(const std::vector<std::int64_t>& slots,
-                                                     std::size_t count) {
-  // Old index -> new index; empty slots: unchanged indices.
-  std::vector<std::int64_t> map(slots.empty() ? count : 0);
-  std::iota(map.begin(), map.end(), std::int64_t{0});
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (slots[i] < 0) continue;
-    const auto old = static_cast<std::size_t>(slots[i]);
-    if (old >= map.size()) map.resize(old + 1, -1);
-    map[old] = static_cast<std::int64_t>(i);
-  }
-  return map;
 }
 
 void WallCandidates::carry_history(const std::vector<Wall>& walls,

@@ -39,10 +39,6 @@ class WallCandidates {
   std::size_t active_contacts() const;
 
  private:
-  /// Each old particle index's new one (-1: gone) from `slots` (new -> old; empty: the `count`
-  /// indices unchanged).
-  static std::vector<std::int64_t> new_of_old(const std::vector<std::int64_t>& slots,
-                                              std::size_t count);
   void carry_history(const std::vector<Wall>& walls,
                      const std::vector<std::vector<std::uint32_t>>& old_candidates,
                      const std::vector<std::int64_t>& new_of_old);
