@@ -19,9 +19,16 @@ class CellGrid {
   CellGrid(const std::vector<Vec3>& points, double min_cell_size);
 
   std::array<int, 3> cell_of(const Vec3& point) const;
+  /// The points' indices in cell order: each cell's run is contiguous and ascending.
+  const std::vector<std::uint32_t>& members() const { return members_; }
   /// Calls visit(j) for every point j in the 27 cells around `cell`.
   template <class Visit>
   void for_each_near(const std::array<int, 3>& cell, Visit&& visit) const {
+    for_each_near_slot(cell, [&](std::uint32_t k) { visit(members_[k]); });
+  }
+  /// Calls visit(k) for the place k in members() of every point in the 27 cells around `cell`.
+  template <class Visit>
+  void for_each_near_slot(const std::array<int, 3>& cell, Visit&& visit) const {
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = cell[2] + dz;
       if (z < 0 || z >= dims_[2]) continue;
@@ -32,7 +39,7 @@ class CellGrid {
           const int x = cell[0] + dx;
           if (x < 0 || x >= dims_[0]) continue;
           const std::size_t c = index(x, y, z);
-          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(members_[k]);
+          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) visit(k);
         }
       }
     }

@@ -93,7 +93,7 @@ void DemSystem::run_steps(std::int64_t steps) {
   // drift of the next are one pass over the particles (the forces are the same), and that pass
   // is made on each block of particles as soon as its forces are complete, while they are in
   // cache. The state between runs is that of a whole step.
-  ListState lists = kick_and_drift();
+  int lists = kick_and_drift();
   for (std::int64_t s = 0; s < steps; ++s) lists = finish_step(lists, s + 1 < steps);
 }
 
@@ -101,13 +101,13 @@ void DemSystem::step() {
   run(1);
 }
 
-ListState DemSystem::finish_step(ListState lists, bool and_next) {
+int DemSystem::finish_step(int lists, bool and_next) {
   time_ += settings_.time_step;
   ++steps_;
-  if (lists == ListState::stale) {
+  if (has(lists, ListState::stale)) {
     rebuild();
   } else {
-    if (lists == ListState::departed) drop_departures();
+    if (has(lists, ListState::departed)) drop_departures();
     // A moving wall (a recoater blade) needs new candidates; the particles' lists do not.
     if (wall_candidates_.moved_half_skin(walls_, time_, neighbors_.skin())) {
       // A particle stays within half the skin of where it was at the build, so from now on it
@@ -118,7 +118,7 @@ ListState DemSystem::finish_step(ListState lists, bool and_next) {
                             neighbors_.skin() + largest_move_since_build(), {});
       if (settings_.conduction) check_thermal_step();
     }
-    if (lists == ListState::near_stale) {
+    if (has(lists, ListState::near_stale)) {
       neighbors_.select_near(particles_);
       reset_pair_forces();
     }
@@ -133,7 +133,7 @@ ListState DemSystem::finish_step(ListState lists, bool and_next) {
     if (and_next) undo_first_half_kick(particles_, settings_.time_step);
     report_overlap(worst_overlap_);
   }
-  return static_cast<ListState>(check.lists);
+  return check.lists;
 }
 
 FirstHalfKick DemSystem::first_half() {
@@ -151,17 +151,18 @@ bool DemSystem::reset_integration_blocks() {
   return parallel;
 }
 
-ListState DemSystem::kick_and_drift() {
-  if (neighbors_.built_positions().size() != particles_.size()) return ListState::stale;
+int DemSystem::kick_and_drift() {
+  if (neighbors_.built_positions().size() != particles_.size()) {
+    return static_cast<int>(ListState::stale);
+  }
   const FirstHalfKick kick_and_drift_one = first_half();
-  // The lists' state is the worst any particle leaves them in (ListState is ordered).
   int state = 0;
   const bool parallel = reset_integration_blocks();
-#pragma omp parallel if (parallel) reduction(max : state)
+#pragma omp parallel if (parallel) reduction(| : state)
   integration_blocks_.run([&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) state = std::max(state, kick_and_drift_one(i));
+    for (std::size_t i = begin; i < end; ++i) state |= kick_and_drift_one(i);
   });
-  return static_cast<ListState>(state);
+  return state;
 }
 
 IntegrationCheck DemSystem::compute_forces(AfterForces after) {
@@ -254,7 +255,7 @@ IntegrationCheck DemSystem::run_kernels() {
     pair_blocks_.reset(p.size(), kPairBlock, team);
     gather_blocks_.reset(p.size(), kGatherBlock, team);
     // clang-format off
-#pragma omp parallel reduction(max : worst, lists) reduction(|| : exhausted) \
+#pragma omp parallel reduction(max : worst) reduction(| : lists) reduction(|| : exhausted) \
     reduction(min : first_not_finite, first_too_fast)
     // clang-format on
     {

@@ -141,13 +141,14 @@ class DemSystem {
   FirstHalfKick first_half();
   /// Hands the particles out for an integration pass; returns whether it runs in parallel.
   bool reset_integration_blocks();
-  /// First half kick and drift in one pass; returns whether the neighbour lists became stale.
-  ListState kick_and_drift();
-  /// One step after its first half kick and drift: the clock, the lists' upkeep as `lists` says,
-  /// the forces and the second half kick (with `and_next` the next step's first half kick and
-  /// drift too); checks the state is sane (finite, below the speed limit, overlaps below the
-  /// guard) and returns the lists' state after the drift.
-  ListState finish_step(ListState lists, bool and_next);
+  /// First half kick and drift in one pass; returns how the neighbour lists stand (ListState
+  /// flags).
+  int kick_and_drift();
+  /// One step after its first half kick and drift: the clock, the lists' upkeep as the flags
+  /// `lists` say, the forces and the second half kick (with `and_next` the next step's first
+  /// half kick and drift too); checks the state is sane (finite, below the speed limit, overlaps
+  /// below the guard) and returns the lists' flags after the drift.
+  int finish_step(int lists, bool and_next);
   /// `steps` steps on omp_get_max_threads() threads.
   void run_steps(std::int64_t steps);
   /// Calls visit(wall index, candidate index, particle, touch) for every touch of an active wall

@@ -1,8 +1,11 @@
 #include "neighbor_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/cell_grid.hpp"
 #include "engine/parallel.hpp"
@@ -27,29 +30,46 @@ void NeighborList::build(const Particles& particles,
 void NeighborList::drop(const Particles& particles, const std::vector<std::int64_t>& kept) {
   const std::size_t before = built_positions_.size();
   const std::size_t n = kept.size();
-  if (particles.size() != n || candidate_first_.size() != before + 1) {
+  if (particles.size() != n || candidate_first_.size() != before + 1 ||
+      first.size() != before + 1) {
     throw std::logic_error("NeighborList::drop: the kept particles do not match the lists");
   }
   std::vector<std::int64_t> new_of_old = new_index_of_old(kept, 0);
   new_of_old.resize(before, -1);
-  std::vector<std::uint32_t> first(n + 1, 0);
-  std::vector<std::uint32_t> partners;
-  partners.reserve(candidate_partner_.size());
-  std::vector<Vec3> built(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto old = static_cast<std::size_t>(kept[i]);
-    // Removal keeps the order, so the renumbered partners stay ascending.
-    for (std::uint32_t c = candidate_first_[old]; c < candidate_first_[old + 1]; ++c) {
-      const std::int64_t j = new_of_old[candidate_partner_[c]];
-      if (j >= 0) partners.push_back(static_cast<std::uint32_t>(j));
+  // Removal keeps the order, so each kept row's renumbered partners stay ascending, and its
+  // pairs keep their places relative to each other.
+  const auto renumber_rows = [&](std::vector<std::uint32_t>& row_first,
+                                 std::vector<std::uint32_t>& partners, auto&& keep_entry) {
+    std::vector<std::uint32_t> kept_first(n + 1, 0);
+    std::size_t to = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto old = static_cast<std::size_t>(kept[i]);
+      for (std::uint32_t c = row_first[old]; c < row_first[old + 1]; ++c) {
+        const std::int64_t j = new_of_old[partners[c]];
+        if (j < 0) continue;
+        keep_entry(to, c, i);
+        partners[to++] = static_cast<std::uint32_t>(j);
+      }
+      kept_first[i + 1] = static_cast<std::uint32_t>(to);
     }
-    first[i + 1] = static_cast<std::uint32_t>(partners.size());
-    built[i] = built_positions_[old];
-  }
-  candidate_first_ = std::move(first);
-  candidate_partner_ = std::move(partners);
-  built_positions_ = std::move(built);
-  select_near(particles, kept);
+    partners.resize(to);
+    row_first = std::move(kept_first);
+  };
+  renumber_rows(candidate_first_, candidate_partner_,
+                [](std::size_t, std::uint32_t, std::size_t) {});
+  renumber_rows(first, partner, [&](std::size_t to, std::uint32_t from, std::size_t i) {
+    shear[to] = shear[from];
+    owner[to] = static_cast<std::uint32_t>(i);
+  });
+  shear.resize(partner.size());
+  owner.resize(partner.size());
+  index_partners(n);
+  const auto keep_positions = [&](std::vector<Vec3>& positions) {
+    for (std::size_t i = 0; i < n; ++i) positions[i] = positions[static_cast<std::size_t>(kept[i])];
+    positions.resize(n);
+  };
+  keep_positions(built_positions_);
+  keep_positions(selected_positions_);
 }
 
 void NeighborList::select_near(const Particles& particles,
@@ -140,32 +160,53 @@ void NeighborList::find_candidates(const Particles& particles) {
   const CellGrid grid(particles.position, std::max(2.0 * max_radius + skin_, 1e-300));
   const auto& x = particles.position;
   const auto& r = particles.radius;
-  const auto for_each_partner = [&](std::uint32_t i, auto&& visit) {
-    grid.for_each_near(grid.cell_of(x[i]), [&](std::uint32_t j) {
-      if (j <= i) return;
-      const double reach = r[i] + r[j] + skin_;
-      if (norm2(x[i] - x[j]) < reach * reach) visit(j);
-    });
-  };
+  const auto count = static_cast<std::int64_t>(n);
+  const bool parallel = count >= kMinParallelLoop;
+  // The points' centres and radii in the grid's order: the search reads each cell's run
+  // contiguously, where through the particles' indices it would gather them from all over.
+  const std::vector<std::uint32_t>& members = grid.members();
+  member_position_.resize(n);
+  member_radius_.resize(n);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (std::int64_t k = 0; k < count; ++k) {
+    member_position_[k] = x[members[k]];
+    member_radius_[k] = r[members[k]];
+  }
 
-  // Two passes (count, then fill) keep the build free of per-particle allocations.
+  // One search per particle: each thread keeps the partners of its share's rows, each row
+  // ascending, and writes them at their place once every row's length is known.
   std::vector<std::uint32_t>& row = candidate_first_;
   std::vector<std::uint32_t>& partners = candidate_partner_;
   row.assign(n + 1, 0);
-  const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < count; ++i) {
-    std::uint32_t found = 0;
-    for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t) { ++found; });
-    row[i + 1] = found;
-  }
-  for (std::size_t i = 0; i < n; ++i) row[i + 1] += row[i];
-  partners.resize(row[n]);
-#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
-  for (std::int64_t i = 0; i < count; ++i) {
-    std::uint32_t slot = row[i];
-    for_each_partner(static_cast<std::uint32_t>(i), [&](std::uint32_t j) { partners[slot++] = j; });
-    std::sort(partners.begin() + row[i], partners.begin() + row[i + 1]);
+  thread_partners_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel if (parallel)
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const Share share = share_of(n, thread, static_cast<std::size_t>(omp_get_num_threads()));
+    // The thread's own while it fills (the vectors' headers share cache lines, and every
+    // append writes one); kept between builds for its capacity.
+    std::vector<std::uint32_t> found = std::move(thread_partners_[thread]);
+    found.clear();
+    for (std::size_t i = share.begin; i < share.end; ++i) {
+      const std::size_t start = found.size();
+      grid.for_each_near_slot(grid.cell_of(x[i]), [&](std::uint32_t k) {
+        const std::uint32_t j = members[k];
+        if (j <= i) return;
+        const double reach = r[i] + member_radius_[k] + skin_;
+        if (norm2(x[i] - member_position_[k]) < reach * reach) found.push_back(j);
+      });
+      std::sort(found.begin() + static_cast<std::ptrdiff_t>(start), found.end());
+      row[i + 1] = static_cast<std::uint32_t>(found.size() - start);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) row[i + 1] += row[i];
+      partners.resize(row[n]);
+    }
+    std::copy(found.begin(), found.end(),
+              partners.begin() + static_cast<std::ptrdiff_t>(row[share.begin]));
+    thread_partners_[thread] = std::move(found);
   }
 }
 

@@ -38,9 +38,11 @@ class NeighborList {
   /// std::logic_error if the particles were added or removed since the last build.
   void select_near(const Particles& particles) { select_near(particles, {}); }
   /// Drops removed particles from both lists without a build: `kept[i]` is the index particle i
-  /// had before the removal (ascending). The candidates stay those of the last build, renumbered,
-  /// and still hold every pair that can touch until the next build; the near list is re-selected
-  /// from them with its history. O(candidates), where a build searches the cell grid.
+  /// had before the removal (ascending). Both lists stay those of the last build and selection,
+  /// renumbered, with the near list's history: they still hold every pair that can touch until
+  /// a kept particle moves half the skin or the near skin, as before the removal. One pass over
+  /// each list and no distance test, where a selection tests every candidate and a build
+  /// searches the cell grid.
   void drop(const Particles& particles, const std::vector<std::int64_t>& kept);
 
   /// Positions at the last build: the candidates are stale once a particle moved half the skin.
@@ -95,6 +97,11 @@ class NeighborList {
   std::vector<std::uint32_t> candidate_partner_;
   std::vector<Vec3> built_positions_;
   std::vector<Vec3> selected_positions_;
+  // Scratch of the builds, kept for its capacity: each thread's candidates, and the points'
+  // centres and radii in the cell grid's order.
+  std::vector<std::vector<std::uint32_t>> thread_partners_;
+  std::vector<Vec3> member_position_;
+  std::vector<double> member_radius_;
 };
 
 }  // namespace dmls::engine

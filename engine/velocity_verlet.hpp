@@ -22,13 +22,20 @@
 
 namespace dmls::engine {
 
-/// How the neighbour lists stand after particles moved, ordered from fresh to stale: of several
-/// particles' states, the largest applies. `departed`: some particle left the domain, and the
-/// lists lose it (cheaper than a build, which `stale` needs and which removes it as well).
-enum class ListState { current = 0, near_stale = 1, departed = 2, stale = 3 };
+/// How the neighbour lists stand after particles moved: flags, one per particle, that several
+/// particles' states combine into with |. `near_stale`: a particle moved half the near skin, and
+/// the near list is re-selected. `departed`: a particle left the domain, and the lists lose it
+/// without a build. `stale`: a particle moved half the skin, and the lists are built anew, which
+/// removes the departures too. A particle that left the domain is flagged `departed` only, since
+/// where it went matters to no list once it is gone; the others' moves still flag `near_stale`.
+enum class ListState { current = 0, near_stale = 1, departed = 2, stale = 4 };
 
-/// What an integration pass found: the lists' state after the drift (a ListState's value) and
-/// the first particles (by index) that were not finite or too fast (the particle count if none).
+inline bool has(int lists, ListState flag) {
+  return (lists & static_cast<int>(flag)) != 0;
+}
+
+/// What an integration pass found: the lists' state after the drift (ListState flags) and the
+/// first particles (by index) that were not finite or too fast (the particle count if none).
 struct IntegrationCheck {
   int lists = 0;
   std::size_t first_not_finite = 0;
@@ -84,7 +91,7 @@ template <bool conduct, bool and_next>
       }
       check.first_too_fast = std::min(check.first_too_fast, i);
     } else if constexpr (and_next) {
-      check.lists = std::max(check.lists, next(i));
+      check.lists |= next(i);
     }
   }
 }

@@ -342,6 +342,30 @@ TEST(DemSystem, ADepartureLeavesTheOthersAsIfItHadNeverBeen) {
   EXPECT_EQ(with.wall_contacts(), 2u);
 }
 
+TEST(DemSystem, ADepartureInTheStepAnotherCrossesHalfTheNearSkinReSelectsTheNearList) {
+  // A drop renumbers the lists as they stand; the near list is re-selected only when some
+  // particle that stays moved half the near skin, even in the step another one left.
+  Particles p;
+  p.add({{0.5e-3, 0.5e-3, 0.5e-3}, {0, 1.5, 0}, {}, 15e-6, 7800.0, 0, 300.0});  // 1.5 um a step
+  p.add({{1e-3 - 0.1e-6, 0.5e-3, 0.5e-3}, {1.0, 0, 0}, {}, 15e-6, 7800.0, 0, 300.0});  // leaves
+  p.add({{0.2e-3, 0.2e-3, 0.2e-3}, {}, {}, 15e-6, 7800.0, 0, 300.0});
+  DemSettings settings;
+  settings.time_step = 1e-6;
+  settings.skin = 10e-6;  // half the near skin 1 um, half the skin 5 um
+  settings.gravity = {};
+  settings.domain.high = {1e-3, 1e-3, 1e-3};
+  DemSystem system(std::move(p), {soft_steel()}, {}, settings);
+  ASSERT_EQ(system.neighbors().selections(), 1u);
+  system.step();
+  ASSERT_EQ(system.departures().size(), 1u);
+  EXPECT_EQ(system.neighbors().builds(), 1u);
+  EXPECT_EQ(system.neighbors().selections(), 2u);
+  EXPECT_TRUE(system.neighbors().selected_positions()[0] == system.particles().position[0]);
+  system.step();  // 1.5 um since the selection, 3 um of the 5 since the build
+  EXPECT_EQ(system.neighbors().builds(), 1u);
+  EXPECT_EQ(system.neighbors().selections(), 3u);
+}
+
 TEST(DemSystem, RemovedParticlesDepartAndTheOthersKeepTheirContacts) {
   DemSystem kept = spheres_on_incline();
   kept.run(20000);

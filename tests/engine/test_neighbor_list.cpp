@@ -112,7 +112,7 @@ TEST(NeighborList, ASelectionForOtherParticlesThanTheBuildIsRefused) {
   EXPECT_THROW(list.select_near(p), std::logic_error);
 }
 
-TEST(NeighborList, ADropIsTheBuildOfTheKeptParticlesWithTheirHistory) {
+TEST(NeighborList, ADropIsTheLastBuildAndSelectionOfTheKeptParticlesWithTheirHistory) {
   Particles p = cloud();
   NeighborList list(8e-6, 2e-6);
   list.build(p);
@@ -121,7 +121,8 @@ TEST(NeighborList, ADropIsTheBuildOfTheKeptParticlesWithTheirHistory) {
     list.shear[s] = {1e-9 * static_cast<double>(p.id[list.owner[s]]),
                      1e-9 * static_cast<double>(p.id[list.partner[s]]), 0.0};
   }
-  // Every third particle leaves; the rest move by less than half the skin.
+  // Every third particle leaves; the rest move by less than half the near skin, so both lists
+  // still hold every pair that can touch.
   std::vector<bool> keep(p.size());
   std::vector<std::int64_t> kept;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -129,29 +130,30 @@ TEST(NeighborList, ADropIsTheBuildOfTheKeptParticlesWithTheirHistory) {
     if (keep[i]) kept.push_back(static_cast<std::int64_t>(i));
   }
   p.keep_only(keep);
-  for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += Vec3{i % 2 ? 1e-6 : -1e-6, 0.0, 0.0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] += Vec3{i % 2 ? 0.5e-6 : -0.5e-6, 0.0, 0.0};
+  }
   list.drop(p, kept);
 
-  // The candidates: those of the build among the kept particles, renumbered.
+  // Both lists: those of the build among the kept particles, renumbered.
   Particles at_build = cloud();
   at_build.keep_only(keep);
   EXPECT_EQ(candidate_pairs(list), brute_force(at_build, 8e-6));
-  EXPECT_EQ(near_pairs(list), brute_force(p, 2e-6));
+  EXPECT_EQ(near_pairs(list), brute_force(at_build, 2e-6));
   EXPECT_EQ(list.builds(), 1u) << "a drop is not a build";
+  EXPECT_EQ(list.selections(), 1u) << "nor a selection";
   ASSERT_EQ(list.built_positions().size(), p.size());
+  ASSERT_EQ(list.selected_positions().size(), p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_TRUE(list.built_positions()[i] == at_build.position[i]);
+    EXPECT_TRUE(list.selected_positions()[i] == at_build.position[i]);
   }
-  std::size_t carried = 0;
+  ASSERT_GT(list.pairs(), 10u);
   for (std::size_t s = 0; s < list.pairs(); ++s) {
     const Vec3 tag{1e-9 * static_cast<double>(p.id[list.owner[s]]),
                    1e-9 * static_cast<double>(p.id[list.partner[s]]), 0.0};
-    // A pair within the near reach now was within it at the build too, or it is new.
-    if (list.shear[s] == Vec3{}) continue;
     EXPECT_TRUE(list.shear[s] == tag) << "pair slot " << s;
-    ++carried;
   }
-  EXPECT_GT(carried, list.pairs() / 2);
   EXPECT_THROW(list.drop(p, {0, 1}), std::logic_error);
 }
 
