@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "units.hpp"
+
 namespace dmls::config {
 
 std::string entry_key(std::string_view array, std::size_t index, std::string_view leaf) {
@@ -19,6 +21,13 @@ const Setting* Config::find(std::string_view name) const {
   const auto it = std::find_if(settings_.begin(), settings_.end(),
                                [&](const Setting& setting) { return setting.name == name; });
   return it == settings_.end() ? nullptr : &*it;
+}
+
+std::string Config::shown(std::string_view name, double value, int digits) const {
+  const Setting* setting = find(name);
+  if (setting == nullptr) throw std::logic_error(fmt::format("no input key '{}'", name));
+  const std::string unit = setting->written.empty() ? "" : split_quantity(setting->written).unit;
+  return quantity_text(value, unit, setting->unit, digits);
 }
 
 bool Config::has_value(std::string_view name) const {

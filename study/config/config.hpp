@@ -63,6 +63,11 @@ class Config {
   const std::vector<double>& real_list(std::string_view name) const;
   const std::vector<std::string>& word_list(std::string_view name) const;
 
+  /// The SI `value` of a quantity of key `name`'s kind, for a message: in the unit the file wrote
+  /// that key in ("100 um"), else as quantity_text shows SI ("30 um", "1300 K"); `digits`
+  /// significant digits.
+  std::string shown(std::string_view name, double value, int digits = 6) const;
+
   /// Number of entries of an array of tables ("stage", "design.factor").
   std::size_t entries(std::string_view array) const;
   /// True when the file has campaign sections.

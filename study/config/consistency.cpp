@@ -43,10 +43,20 @@ class Rules {
     const double a = config_.real(low);
     const double b = config_.real(high);
     if (a < b) return;
-    const std::string& unit = config_.find(high)->spec->unit;
-    const std::string shown = unit == "1" ? "" : " " + unit;
     fail(high, low,
-         fmt::format("{:.6g}{} must be larger than {} ({:.6g}{})", b, shown, low, a, shown));
+         fmt::format("{} must be larger than {} ({})", config_.shown(high, b), low,
+                     config_.shown(low, a)));
+  }
+
+  /// "0.6 mm x 0.6 mm": lengths along the bed's two sides, both in the unit of the side the file
+  /// wrote (the length's when it wrote both).
+  std::string bed_size(double along_length, double along_width) const {
+    const bool width_only =
+        config_.find("bed.length")->written.empty() && !config_.find("bed.width")->written.empty();
+    const char* unit_of = width_only ? "bed.width" : "bed.length";
+    const bool neither = !width_only && config_.find("bed.length")->written.empty();
+    return fmt::format("{} x {}", config_.shown(unit_of, along_length),
+                       config_.shown(neither ? "bed.width" : unit_of, along_width));
   }
 
   void require_when(const std::string& selector, const std::string& word,
@@ -89,8 +99,8 @@ class Rules {
     const double spot = config_.real("laser.spot_diameter");
     if (spot > std::min(length, width)) {
       fail("laser.spot_diameter", "bed.width",
-           fmt::format("the spot ({:.6g} m) is larger than the bed ({:.6g} x {:.6g} m)", spot,
-                       length, width));
+           fmt::format("the spot ({}) is larger than the bed ({})",
+                       config_.shown("laser.spot_diameter", spot), bed_size(length, width)));
     }
     require_when("laser.source", "ring", {"laser.ring_inner_diameter"});
     if (config_.text("laser.source") == "ring") {
@@ -99,24 +109,26 @@ class Rules {
     const double margin = config_.real("laser.margin");
     if (2 * margin >= std::min(length, width)) {
       fail("laser.margin", "bed.width",
-           fmt::format("a margin of {:.6g} m leaves no scan area on a {:.6g} x {:.6g} m bed",
-                       margin, length, width));
+           fmt::format("a margin of {} leaves no scan area on a {} bed",
+                       config_.shown("laser.margin", margin), bed_size(length, width)));
     }
     for (const auto& [shift, side] :
          {std::pair{"laser.shift_x", "bed.length"}, std::pair{"laser.shift_y", "bed.width"}}) {
       if (std::abs(config_.real(shift)) > margin) {
         fail(shift, "laser.margin",
-             fmt::format("a shift of {:.6g} m moves the scan rectangle past the margin ({:.6g} "
-                         "m) off the bed's {}",
-                         config_.real(shift), margin, side));
+             fmt::format("a shift of {} moves the scan rectangle past the margin ({}) off the "
+                         "bed's {}",
+                         config_.shown(shift, config_.real(shift)),
+                         config_.shown("laser.margin", margin), side));
       }
     }
     require_below("bed.layer_thickness", "bed.height");
     const double layers = static_cast<double>(config_.integer("bed.layers"));
     if (layers * config_.real("bed.layer_thickness") > config_.real("bed.height") * (1 + 1e-12)) {
       fail("bed.layers", "bed.height",
-           fmt::format("{} layers of {:.6g} m do not fit below the side walls ({:.6g} m high)",
-                       layers, config_.real("bed.layer_thickness"), config_.real("bed.height")));
+           fmt::format("{} layers of {} do not fit below the side walls ({} high)", layers,
+                       config_.shown("bed.layer_thickness", config_.real("bed.layer_thickness")),
+                       config_.shown("bed.height", config_.real("bed.height"))));
     }
   }
 
@@ -129,9 +141,10 @@ class Rules {
     const double layer = config_.real("bed.layer_thickness");
     if (layer >= *smallest->bound) return;
     fail("bed.layer_thickness", smallest->bound_key,
-         fmt::format("the layer ({:.6g} m) is thinner than the smallest particle ({} = {:.6g} m): "
-                     "the recoat would sweep every particle off",
-                     layer, smallest->bound_key, *smallest->bound));
+         fmt::format("the layer ({}) is thinner than the smallest particle ({} = {}): the recoat "
+                     "would sweep every particle off",
+                     config_.shown("bed.layer_thickness", layer), smallest->bound_key,
+                     config_.shown(smallest->bound_key, *smallest->bound)));
   }
 
   /// Whether the cycle has a recoat (the default cycle has).
@@ -178,11 +191,10 @@ class Rules {
       }
     }
     fail(key, "bed.layers",
-         fmt::format("a hatch of {:.3g} m makes up to {:.3g} scan lines per layer on the {:.3g} x "
-                     "{:.3g} mm scan area, {:.3g} in {:.0f} layer(s): more than the {:.0f} a run "
-                     "may scan",
-                     hatch, per_layer, length * 1e3, width * 1e3, per_layer * layers, layers,
-                     kMaximumScanLines));
+         fmt::format("a hatch of {} makes up to {:.3g} scan lines per layer on the {} scan area, "
+                     "{:.3g} in {:.0f} layer(s): more than the {:.0f} a run may scan",
+                     config_.shown(key, hatch), per_layer, bed_size(length, width),
+                     per_layer * layers, layers, kMaximumScanLines));
   }
 
   void same_length(const std::string& first, const std::string& second) {

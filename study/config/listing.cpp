@@ -117,7 +117,9 @@ std::string input_reference_markdown(const Schema& schema) {
       "`\"300 W\"`, `\"800 mm/s\"`, `\"30 um\"`, `\"21 degC\"`, `\"190 GPa\"`, `\"7.8 g/cm3\"`, "
       "`\"67 deg\"`, `\"28.5 Msi\"` (a million psi). A unit of the wrong dimension, an unknown "
       "key, a value out of range and a "
-      "missing required key are errors that name the file, line and column. "
+      "missing required key are errors that name the file, line and column. Messages show a "
+      "value in the unit the file wrote it in (`-30 um is outside the allowed range (0 um, "
+      "inf)`), a value the file did not write in SI with the prefix that reads best (`30 um`). "
       "`dmls-study check FILE` prints the resolved input.\n\n"
       "Ranges are in SI units: `(0, inf)` excludes 0, `[0, 1]` includes both ends.\n";
   for (const Section& section : schema.sections()) {

@@ -298,6 +298,14 @@ class Resolver {
     }
     if (!std::isfinite(number)) throw BadValue("is not a finite number");
     if (!spec.range.contains(number)) {
+      // In the unit the value was written in: "-30 um is outside the allowed range (0 um, inf)".
+      const std::string written_unit = written.empty() ? "" : split_quantity(written).unit;
+      if (!written_unit.empty()) {
+        throw BadValue(fmt::format("{} is outside the allowed range {}", written,
+                                   spec.range.describe([&](double bound) {
+                                     return quantity_text(bound, written_unit, unit, 10);
+                                   })));
+      }
       throw BadValue(fmt::format("{:.10g}{} is outside the allowed range {}", number,
                                  unit == "1" ? "" : fmt::format(" {}", unit),
                                  spec.range.describe()));

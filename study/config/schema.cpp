@@ -20,10 +20,10 @@ bool Range::is_unbounded() const {
   return std::isinf(min) && std::isinf(max);
 }
 
-std::string Range::describe() const {
-  const auto bound = [](double number) {
-    return std::isinf(number) ? std::string(number < 0 ? "-inf" : "inf")
-                              : fmt::format("{:.10g}", number);
+std::string Range::describe(const std::function<std::string(double)>& bound_text) const {
+  const auto bound = [&](double number) {
+    if (std::isinf(number)) return std::string(number < 0 ? "-inf" : "inf");
+    return bound_text ? bound_text(number) : fmt::format("{:.10g}", number);
   };
   const bool open_min = min_open || std::isinf(min);
   const bool open_max = max_open || std::isinf(max);

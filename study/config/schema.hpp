@@ -7,6 +7,7 @@
 // cannot drift from what the program accepts. Sections group keys; a section may be an array of
 // tables ([[stage]], [[design.factor]]) whose entries are told apart by a discriminator key.
 
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -46,8 +47,8 @@ struct Range {
 
   bool contains(double number) const;
   bool is_unbounded() const;
-  /// "(0, 1]", "[0, inf)"; in SI units.
-  std::string describe() const;
+  /// "(0, 1]", "[0, inf)"; in SI units, or each finite bound as `bound` writes it ("(0 um, inf)").
+  std::string describe(const std::function<std::string(double)>& bound = {}) const;
 };
 
 struct KeySpec {

@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 #include <udunits2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 namespace dmls::config {
 
@@ -73,11 +76,20 @@ bool UnitSystem::convertible(std::string_view unit, std::string_view si_unit) co
 }
 
 double UnitSystem::to_si(double value, std::string_view unit, std::string_view si_unit) const {
-  UnitPtr from = impl_->parse(unit);
-  if (!from) throw UnitError(fmt::format("unknown unit '{}'", trimmed(unit)));
-  UnitPtr to = impl_->parse(si_unit);
-  if (!to) throw std::logic_error(fmt::format("schema declares an unknown SI unit '{}'", si_unit));
-  if (ut_are_convertible(from.get(), to.get()) == 0) {
+  return convert(value, unit, si_unit, true);
+}
+
+double UnitSystem::from_si(double value, std::string_view unit, std::string_view si_unit) const {
+  return convert(value, unit, si_unit, false);
+}
+
+double UnitSystem::convert(double value, std::string_view unit, std::string_view si_unit,
+                           bool to_si) const {
+  UnitPtr other = impl_->parse(unit);
+  if (!other) throw UnitError(fmt::format("unknown unit '{}'", trimmed(unit)));
+  UnitPtr si = impl_->parse(si_unit);
+  if (!si) throw std::logic_error(fmt::format("schema declares an unknown SI unit '{}'", si_unit));
+  if (ut_are_convertible(other.get(), si.get()) == 0) {
     throw UnitError(
         si_unit == "1"
             ? fmt::format("unit '{}' has a dimension; expected a pure number", trimmed(unit))
@@ -85,7 +97,8 @@ double UnitSystem::to_si(double value, std::string_view unit, std::string_view s
                           "convertible to {}",
                           trimmed(unit), si_unit));
   }
-  ConverterPtr converter(ut_get_converter(from.get(), to.get()));
+  ConverterPtr converter(to_si ? ut_get_converter(other.get(), si.get())
+                               : ut_get_converter(si.get(), other.get()));
   if (!converter) throw UnitError(fmt::format("cannot convert '{}' to {}", trimmed(unit), si_unit));
   return cv_convert_double(converter.get(), value);
 }
@@ -113,6 +126,28 @@ double quantity_to_si(std::string_view text, std::string_view si_unit) {
   const QuantityText quantity = split_quantity(text);
   if (quantity.unit.empty()) return quantity.number;
   return UnitSystem::instance().to_si(quantity.number, quantity.unit, si_unit);
+}
+
+std::string quantity_text(double value, std::string_view unit, std::string_view si_unit,
+                          int digits) {
+  if (!unit.empty()) {
+    return fmt::format("{:.{}g} {}", UnitSystem::instance().from_si(value, unit, si_unit), digits,
+                       trimmed(unit));
+  }
+  if (si_unit == "1" || si_unit.empty()) return fmt::format("{:.{}g}", value, digits);
+  // The plain SI units take the prefix that leaves 1 to 999 before them: 30 um, not 3e-05 m.
+  static constexpr std::string_view kPrefixed[] = {"m", "s", "W", "J", "N", "Pa"};
+  const bool prefixed =
+      std::find(std::begin(kPrefixed), std::end(kPrefixed), si_unit) != std::end(kPrefixed);
+  if (!prefixed || value == 0.0 || !std::isfinite(value)) {
+    return fmt::format("{:.{}g} {}", value, digits, si_unit);
+  }
+  static constexpr std::pair<double, std::string_view> kPrefixes[] = {
+      {1e9, "G"}, {1e6, "M"}, {1e3, "k"}, {1.0, ""}, {1e-3, "m"}, {1e-6, "u"}, {1e-9, "n"}};
+  std::size_t k = 0;
+  while (k + 1 < std::size(kPrefixes) && std::abs(value) < kPrefixes[k].first) ++k;
+  return fmt::format("{:.{}g} {}{}", value / kPrefixes[k].first, digits, kPrefixes[k].second,
+                     si_unit);
 }
 
 }  // namespace dmls::config

@@ -38,10 +38,16 @@ class UnitSystem {
   /// number). Throws UnitError when `unit` is unknown or not of the dimension of `si_unit`.
   double to_si(double value, std::string_view unit, std::string_view si_unit) const;
 
+  /// Converts `value` in the SI unit `si_unit` to `unit`: the inverse of to_si, for showing a
+  /// value in the unit the user wrote. Throws UnitError as to_si does.
+  double from_si(double value, std::string_view unit, std::string_view si_unit) const;
+
   /// True when `unit` parses and has the dimension of `si_unit`.
   bool convertible(std::string_view unit, std::string_view si_unit) const;
 
  private:
+  double convert(double value, std::string_view unit, std::string_view si_unit, bool to_si) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
@@ -57,5 +63,11 @@ QuantityText split_quantity(std::string_view text);
 
 /// Parses a quantity string and converts it to SI; a bare number is taken as SI already.
 double quantity_to_si(std::string_view text, std::string_view si_unit);
+
+/// An SI value as a message shows it: in `unit` when one is given (the unit the user wrote the
+/// key in: "100 um"), else in `si_unit`, the plain SI units (m, s, W, J, N, Pa) with the prefix
+/// that leaves 1 to 999 before them ("30 um", not "3e-05 m"); `digits` significant digits.
+std::string quantity_text(double value, std::string_view unit, std::string_view si_unit,
+                          int digits = 6);
 
 }  // namespace dmls::config

@@ -133,8 +133,9 @@ std::vector<config::Diagnostic> plausibility_warnings(const config::Config& c,
           fmt::format("the surface particles under the scan lines would reach about {:.0f} K, "
                       "past the boiling point ({:.0f} K): the model has no evaporation, so their "
                       "temperatures and the responses that follow from them would not be "
-                      "physical; about {:.3g} W or less stays below it at this speed and hatch",
-                      surface, material.boiling_point, laser->power * share)));
+                      "physical; about {} or less stays below it at this speed and hatch",
+                      surface, material.boiling_point,
+                      c.shown("laser.power", laser->power * share, 3))));
     } else if (surface - initial < kBarelyWarmed) {
       out.push_back(config::diagnostic_at(
           c, "laser.power",

@@ -13,6 +13,7 @@
 #include "config/input_file.hpp"
 #include "config/schema.hpp"
 #include "config/smallest_particle.hpp"
+#include "config/units.hpp"
 #include "engine/contact_time_scales.hpp"
 #include "engine/io/particle_checks.hpp"
 #include "engine/io/particle_csv.hpp"
@@ -239,8 +240,9 @@ void check_given_particles(const Config& c, const engine::Particles& p,
     config::reject_at(
         c, "powder.file",
         fmt::format("{} pairs of particles overlap by more than 5 % of a radius; the first are "
-                    "ids {} and {} (overlap {:.3g} m)",
-                    overlaps.size(), p.id[o.first], p.id[o.second], o.depth));
+                    "ids {} and {} (overlap {})",
+                    overlaps.size(), p.id[o.first], p.id[o.second],
+                    config::quantity_text(o.depth, "", "m", 3)));
   }
   const double slack = 0.05 * r_min;
   const engine::Box inside{{-slack, -slack, -slack},
@@ -250,10 +252,13 @@ void check_given_particles(const Config& c, const engine::Particles& p,
     const engine::Vec3& x = p.position[outside.front()];
     config::reject_at(
         c, "powder.file",
-        fmt::format("{} particles lie outside the bed (0..{:g}, 0..{:g}, 0..{:g} m); the first "
-                    "is id {} at ({:.4g}, {:.4g}, {:.4g}) m",
-                    outside.size(), bed.length, bed.width, bed.wall_height, p.id[outside.front()],
-                    x.x, x.y, x.z));
+        // In the unit of the bed's length, the particles' positions too.
+        fmt::format("{} particles lie outside the bed (0..{}, 0..{}, 0..{}); the first is id {} "
+                    "at ({}, {}, {})",
+                    outside.size(), c.shown("bed.length", bed.length),
+                    c.shown("bed.width", bed.width), c.shown("bed.height", bed.wall_height),
+                    p.id[outside.front()], c.shown("bed.length", x.x), c.shown("bed.length", x.y),
+                    c.shown("bed.length", x.z)));
   }
 }
 

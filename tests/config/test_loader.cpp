@@ -196,7 +196,12 @@ TEST(Loader, UnknownUnitAndNonNumbersAreErrors) {
 
 TEST(Loader, ValuesOutOfRangeAreErrorsNotClamped) {
   expect_single_problem("[powder]\ndiameter = \"-30 um\"\n", 2, 12,
+                        "powder.diameter: -30 um is outside the allowed range (0 um, inf)");
+  // A bare number is in SI, and so is the message.
+  expect_single_problem("[powder]\ndiameter = -3e-05\n", 2, 12,
                         "powder.diameter: -3e-05 m is outside the allowed range (0, inf)");
+  expect_single_problem("[thermal]\nsintering_temperature = \"-300 degC\"\n", 2, 25,
+                        "-300 degC is outside the allowed range (-273.15 degC, inf)");
   expect_single_problem("[material]\nrestitution = 0\n", 2, 15, "outside the allowed range (0, 1]");
   expect_single_problem("[material]\nrestitution = 1.2\n", 2, 15, "outside the allowed range");
   expect_single_problem("[material]\npoisson_ratio = 0.5\n", 2, 17, "range (-1, 0.5)");
@@ -338,11 +343,36 @@ table_mass_fractions = [0.5, 0.4]
                         4, 24, "sum to 0.9");
 }
 
+TEST(Loader, MessagesShowValuesInTheUnitsTheFileWroteThem) {
+  struct Case {
+    std::string input;
+    int line, column;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      // Each value in its key's unit as written; the bed's sides both in the unit of the side the
+      // file wrote (here bed.width is the default, 0.9 mm).
+      {"[laser]\nspot_diameter = \"0.2 km\"\n[bed]\nlength = \"1.2 mm\"\n", 2, 17,
+       "the spot (0.2 km) is larger than the bed (1.2 mm x 0.9 mm)"},
+      {"[laser]\nmargin = \"450 um\"\n[bed]\nwidth = \"0.08 cm\"\n", 2, 10,
+       "a margin of 450 um leaves no scan area on a 0.18 cm x 0.08 cm bed"},
+      // Neither side written: each in SI with the prefix that reads best.
+      {"[laser]\nmargin = \"0.5 mm\"\n", 2, 10,
+       "a margin of 0.5 mm leaves no scan area on a 1.8 mm x 900 um bed"},
+      {"[bed]\nlayers = 3\nlayer_thickness = \"0.1 mm\"\nheight = \"250 um\"\n", 2, 10,
+       "3 layers of 0.1 mm do not fit below the side walls (250 um high)"},
+      // A design factor's bounds in their own units.
+      {"[campaign]\n[[design.factor]]\nkey = \"laser.power\"\nmin = \"0.2 kW\"\nmax = \"150 W\"\n",
+       5, 7, "150 W must be larger than design.factor[1].min (0.2 kW)"},
+  };
+  for (const Case& c : cases) expect_single_problem(c.input, c.line, c.column, c.message);
+}
+
 TEST(Loader, ALayerThinnerThanTheSmallestParticleIsRefused) {
   // Mono powder: every particle stands above the layer, so the recoat would leave nothing.
   expect_single_problem("[bed]\nlayer_thickness = \"25 um\"\n", 2, 19,
-                        "the layer (2.5e-05 m) is thinner than the smallest particle "
-                        "(powder.diameter = 3e-05 m)");
+                        "the layer (25 um) is thinner than the smallest particle "
+                        "(powder.diameter = 30 um)");
   expect_single_problem(R"([powder]
 distribution = "table"
 table_diameters = ["40 um", "60 um"]
@@ -350,7 +380,7 @@ table_mass_fractions = [0.5, 0.5]
 [bed]
 layer_thickness = "30 um"
 )",
-                        6, 19, "smallest particle (powder.table_diameters = 4e-05 m)");
+                        6, 19, "smallest particle (powder.table_diameters = 40 um)");
   // Legitimate: thinner than the largest particle only; no recoat; no lower truncation.
   EXPECT_NO_THROW(parse(R"([powder]
 distribution = "table"
@@ -375,8 +405,8 @@ TEST(Loader, ATableOfSizesIsRangeCheckedElementByElement) {
       "table_mass_fractions = [0.5, 0.5]\n");
   ASSERT_EQ(zero.size(), 1u);
   EXPECT_EQ(zero[0].format(),
-            "case.toml:3:19: error: powder.table_diameters: 0 m is outside the "
-            "allowed range (0, inf)");
+            "case.toml:3:19: error: powder.table_diameters: 00 um is outside the "
+            "allowed range (0 um, inf)");
   const auto negative = problems_of(
       "[powder]\ndistribution = \"table\"\ntable_diameters = [\"30 um\", \"60 um\"]\n"
       "table_mass_fractions = [1.5, -0.5]\n");

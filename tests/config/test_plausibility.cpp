@@ -120,6 +120,12 @@ TEST(Plausibility, ASurfaceBeamThatWouldBoilThePowderIsNamedAtThePower) {
   EXPECT_TRUE(mentions(warnings_of(at_limit + fmt::format("{} W\"\n", 1.01 * limit)), "laser.power",
                        "boiling point"));
   EXPECT_TRUE(warnings_of(at_limit + fmt::format("{} W\"\n", 0.99 * limit)).empty());
+  // In the unit the power was written in.
+  const std::vector<config::Diagnostic> in_kilowatts = warnings_of(at_limit + "0.3 kW\"\n");
+  ASSERT_FALSE(in_kilowatts.empty());
+  EXPECT_NE(in_kilowatts.front().message.find(fmt::format("about {:.3g} kW or less", limit / 1e3)),
+            std::string::npos)
+      << in_kilowatts.front().message;
 }
 
 TEST(Plausibility, ARosenthalFieldCappedOverMostOfItsSpotIsNamedAtThePower) {

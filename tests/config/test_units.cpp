@@ -228,8 +228,29 @@ TEST(UnitsRoundTrip, ValueToSiAndBack) {
       const double si = units.to_si(value, unit, si_unit);
       const double back = units.to_si(si, si_unit, unit);
       EXPECT_REL_NEAR(back, value, kRelative);
+      EXPECT_REL_NEAR(units.from_si(si, unit, si_unit), value, kRelative);
     }
   }
+}
+
+TEST(UnitsShown, InTheUnitWrittenElseSiWithTheReadablePrefix) {
+  using dmls::config::quantity_text;
+  EXPECT_EQ(quantity_text(3e-5, "um", "m"), "30 um");
+  EXPECT_EQ(quantity_text(0.8, "mm/s", "m/s"), "800 mm/s");
+  EXPECT_EQ(quantity_text(1573.15, "degC", "K"), "1300 degC");
+  EXPECT_EQ(quantity_text(0.5, "m", "m"), "0.5 m");  // as written, not 500 mm
+  // Without a written unit: the plain SI units take a prefix, the others stay as they are.
+  EXPECT_EQ(quantity_text(3e-5, "", "m"), "30 um");
+  EXPECT_EQ(quantity_text(-1.5e3, "", "W"), "-1.5 kW");
+  EXPECT_EQ(quantity_text(2e-3, "", "s"), "2 ms");
+  EXPECT_EQ(quantity_text(5e6, "", "Pa"), "5 MPa");
+  EXPECT_EQ(quantity_text(7.5, "", "m"), "7.5 m");
+  EXPECT_EQ(quantity_text(3e-12, "", "m"), "0.003 nm");  // below the last prefix
+  EXPECT_EQ(quantity_text(0.0, "", "m"), "0 m");
+  EXPECT_EQ(quantity_text(1300.0, "", "K"), "1300 K");
+  EXPECT_EQ(quantity_text(0.8, "", "m/s"), "0.8 m/s");
+  EXPECT_EQ(quantity_text(0.35, "", "1"), "0.35");
+  EXPECT_EQ(quantity_text(1.0 / 3.0, "", "1", 3), "0.333");
 }
 
 TEST(UnitsErrors, WrongDimension) {
