@@ -81,9 +81,10 @@ struct RecoatSpec {
   /// overflow edge) keeps compacting for milliseconds. On the reference bed (30 um, 12,000
   /// particles) the contact count rises by 17 % from an RMS speed of 2 mm/s to 0.2 mm/s (reached
   /// 10.6 ms after the sweep) and by 1 % more up to 25 ms, where the few rattlers left keep the
-  /// RMS speed near 0.1 mm/s (docs/process-model.md, "The DMLS cycle").
-  double settle_speed = 2e-4;
-  double max_settle = 0.05;
+  /// RMS speed near 0.1 mm/s (docs/process-model.md, "The DMLS cycle"); the input's
+  /// stage.rest_speed, 0.2 mm/s unless set.
+  double settle_speed = kUnset;  ///< m/s
+  double max_settle = kUnset;    ///< s after the sweep
 };
 
 /// How a wall the input adds (MeshWallSpec) moves.

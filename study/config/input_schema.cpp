@@ -549,6 +549,21 @@ std::vector<KeySpec> stage_keys() {
           .fallback(0.1)
           .only_for({"recoat"})
           .doc("speed of the recoater blade"),
+      key("stage.rest_speed")
+          .quantity("m/s")
+          .positive()
+          .fallback(2e-4)
+          .only_for({"recoat"})
+          .doc("after the sweep the bed settles until its RMS particle speed falls below this: at "
+               "rest, since the thermal stages freeze it (from 2 to 0.2 mm/s the reference bed "
+               "gains 17 % of its contacts; docs/process-model.md)"),
+      key("stage.max_settle")
+          .quantity("s")
+          .positive()
+          .fallback(0.05)
+          .only_for({"recoat"})
+          .doc("the settling after the sweep ends at this time even if the bed is still moving "
+               "(with a warning)"),
       key("stage.duration")
           .quantity("s")
           .positive()

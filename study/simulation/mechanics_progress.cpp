@@ -47,9 +47,10 @@ std::string mechanics_progress_line(int layer, std::string_view stage, double si
   const double left =
       simulated > 0.0 ? wall_seconds / simulated * std::max(0.0, limit - simulated) : NAN;
   return fmt::format(
-      "layer {} {}: {:.3g} of at most {:.3g} ms simulated, RMS speed {:.3g} m/s (at rest below "
-      "{:.3g}), {} so far, {}",
-      layer, stage, 1e3 * simulated, 1e3 * limit, rms_speed, settle_speed, wall_time(wall_seconds),
+      "layer {} {}: {:.3g} of at most {:.3g} ms simulated, RMS speed {:.3g} mm/s (at rest below "
+      "{:.3g} mm/s), {} so far, {}",
+      layer, stage, 1e3 * simulated, 1e3 * limit, 1e3 * rms_speed, 1e3 * settle_speed,
+      wall_time(wall_seconds),
       std::isfinite(left) ? "at most " + wall_time(left) + " to go" : "time left unknown yet");
 }
 

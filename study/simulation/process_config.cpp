@@ -137,7 +137,11 @@ engine::StageSpec stage_of_type(const Config& c, const std::string& type, Real&&
     return engine::DepositSpec{.settle_speed = real("settle_speed"),
                                .max_duration = real("max_duration")};
   }
-  if (type == "recoat") return engine::RecoatSpec{.blade_speed = real("blade_speed")};
+  if (type == "recoat") {
+    return engine::RecoatSpec{.blade_speed = real("blade_speed"),
+                              .settle_speed = real("rest_speed"),
+                              .max_settle = real("max_settle")};
+  }
   if (type == "hold") return engine::HoldSpec{.duration = real("duration")};
   if (type == "cool") {
     return engine::CoolSpec{

@@ -69,6 +69,27 @@ TEST(ProcessWords, EveryConductionModelAndStageTypeHasAMeaningOfItsOwn) {
   EXPECT_EQ(stages.size(), std::variant_size_v<engine::StageSpec>);
 }
 
+// How still the recoat leaves the bed is the input's: the schema's defaults in the reference
+// cycle, the file's values where it sets them.
+TEST(ProcessWords, TheRecoatSettlesToTheRestSpeedAndWithinTheTimeTheInputGives) {
+  const auto recoat_of = [](const engine::ProcessSpec& spec) {
+    return std::get<engine::RecoatSpec>(spec.stages.at(1));
+  };
+  const auto fallback = [](const char* key) {
+    return std::get<double>(*campaign::study_schema().find_key(key)->default_value);
+  };
+  const engine::RecoatSpec reference = recoat_of(spec_of(""));
+  EXPECT_EQ(reference.settle_speed, fallback("stage.rest_speed"));
+  EXPECT_EQ(reference.max_settle, fallback("stage.max_settle"));
+  const engine::RecoatSpec given =
+      recoat_of(spec_of("[[stage]]\ntype = \"deposit\"\n[[stage]]\ntype = \"recoat\"\n"
+                        "rest_speed = \"0.5 mm/s\"\nmax_settle = \"20 ms\"\n"));
+  EXPECT_DOUBLE_EQ(given.settle_speed, 5e-4);
+  EXPECT_DOUBLE_EQ(given.max_settle, 0.02);
+  EXPECT_THROW(spec_of("[[stage]]\ntype = \"deposit\"\nrest_speed = \"1 mm/s\"\n"),
+               config::InputError);
+}
+
 // The schema's default word and the engine's default value are one declaration, the registry's
 // first entry: an empty input sets up what the engine's value types hold by default.
 TEST(ProcessWords, AnEmptyInputSetsUpTheEnginesDefaultForEveryRegistry) {

@@ -26,8 +26,7 @@ ProcessSpec small_bed() {
   spec.bed.width = 0.3e-3;
   spec.bed.layer_thickness = kLayer;
   spec.bed.wall_height = 0.2e-3;
-  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02},
-                 RecoatSpec{.blade_speed = 0.1}};
+  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02}, dmls::testing::recoat()};
   return spec;
 }
 

@@ -29,8 +29,8 @@ ProcessSpec small_bed(SourceKind source) {
   laser.scan.area = {0.05e-3, 0.4e-3, 0.05e-3, 0.25e-3};
   laser.scan.hatch = 0.05e-3;
   laser.scan.speed = 0.8;
-  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02},
-                 RecoatSpec{.blade_speed = 0.1}, laser, HoldSpec{.duration = 1e-3}};
+  spec.stages = {DepositSpec{.settle_speed = 5e-3, .max_duration = 0.02}, dmls::testing::recoat(),
+                 laser, HoldSpec{.duration = 1e-3}};
   return spec;
 }
 

@@ -14,8 +14,8 @@ namespace {
 TEST(MechanicsProgress, SaysWhereTheStageIsAndBoundsTheTimeLeft) {
   // 5 ms of at most 50 ms simulated in 10 s: at this rate the limit is 90 s away.
   EXPECT_EQ(mechanics_progress_line(1, "deposit", 5e-3, 50e-3, 0.31, 1e-3, 10.0),
-            "layer 1 deposit: 5 of at most 50 ms simulated, RMS speed 0.31 m/s (at rest below "
-            "0.001), 10 s so far, at most 90 s to go");
+            "layer 1 deposit: 5 of at most 50 ms simulated, RMS speed 310 mm/s (at rest below "
+            "1 mm/s), 10 s so far, at most 90 s to go");
   EXPECT_NE(mechanics_progress_line(2, "recoat", 1e-3, 20e-3, 0.01, 2e-3, 300.0)
                 .find("5 min so far, at most 95 min to go"),
             std::string::npos);
@@ -27,7 +27,8 @@ TEST(MechanicsProgress, SaysWhereTheStageIsAndBoundsTheTimeLeft) {
 TEST(MechanicsProgress, FollowsTheMechanicalStagesOnlyAndRestartsAtEachStage) {
   engine::ProcessSpec spec;
   spec.stages = {engine::DepositSpec{.settle_speed = 1e-3, .max_duration = 0.05},
-                 engine::RecoatSpec{.blade_speed = 0.1}, engine::LaserSpec{}};
+                 engine::RecoatSpec{.blade_speed = 0.1, .settle_speed = 2e-4, .max_settle = 0.05},
+                 engine::LaserSpec{}};
   std::vector<std::string> lines;
   MechanicsProgress progress(
       spec, [&](const std::string& l) { lines.push_back(l); }, std::chrono::seconds(0));
@@ -45,7 +46,7 @@ TEST(MechanicsProgress, FollowsTheMechanicalStagesOnlyAndRestartsAtEachStage) {
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
   at(0, 1e-3, "deposit");
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0].rfind("layer 1 deposit: 1 of at most 50 ms simulated, RMS speed 0.5 m/s", 0),
+  EXPECT_EQ(lines[0].rfind("layer 1 deposit: 1 of at most 50 ms simulated, RMS speed 500 mm/s", 0),
             0u)
       << lines[0];
   at(1, 2e-3, "recoat");  // a new stage: its clocks start again

@@ -52,6 +52,12 @@ inline engine::LaserSpec laser() {
   return l;
 }
 
+/// A blade at 0.1 m/s, the bed then settling until its RMS speed is below 0.2 mm/s (at most
+/// 50 ms).
+inline engine::RecoatSpec recoat() {
+  return engine::RecoatSpec{.blade_speed = 0.1, .settle_speed = 2e-4, .max_settle = 0.05};
+}
+
 /// A process on bed() of 30 um steel() powder at room temperature under 9.81 m/s^2, with a
 /// mechanics step of 5e-7 s and thermal steps of half the stable one; no stages yet.
 inline engine::ProcessSpec process_spec() {
