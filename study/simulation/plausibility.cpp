@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <type_traits>
 
+#include "config/units.hpp"
 #include "engine/io/snapshot_hdf5.hpp"
 #include "engine/thermal/enthalpy_curve.hpp"
 #include "simulation/process_config.hpp"
@@ -79,6 +81,35 @@ double surface_enthalpy(const engine::ProcessSpec& spec, const engine::LaserSpec
          (material.density * spec.powder.sizes.value().mean_volume_diameter());
 }
 
+/// A deposit that a thermal stage follows directly leaves a heap that still compacts, and the
+/// thermal stages freeze it that way: a bed at rest is one settled as slowly as a recoat leaves
+/// it (stage.rest_speed, docs/process-model.md). A warning at the first such deposit; none when
+/// a given bed (powder.file) starts the only layer at its first thermal stage.
+std::optional<config::Diagnostic> deposit_frozen_moving(const config::Config& c,
+                                                        const engine::ProcessSpec& spec) {
+  if (powder_file(c) && spec.layers == 1) return std::nullopt;
+  const double at_rest = std::get<double>(*c.schema().find_key("stage.rest_speed")->default_value);
+  for (std::size_t i = 0; i + 1 < spec.stages.size(); ++i) {
+    const auto* deposit = std::get_if<engine::DepositSpec>(&spec.stages[i]);
+    const bool thermal_next = std::holds_alternative<engine::LaserSpec>(spec.stages[i + 1]) ||
+                              std::holds_alternative<engine::HoldSpec>(spec.stages[i + 1]) ||
+                              std::holds_alternative<engine::CoolSpec>(spec.stages[i + 1]);
+    if (deposit == nullptr || !thermal_next || deposit->settle_speed <= at_rest) continue;
+    const std::string speed = config::entry_key("stage", i + 1, "settle_speed");
+    const config::Setting* written = c.find(speed);
+    const bool from_file = written != nullptr && written->origin == config::Origin::file;
+    const std::string rest = config::quantity_text(at_rest, "mm/s", "m/s");
+    return config::diagnostic_at(
+        c, from_file ? speed : config::entry_key("stage", i + 1, "type"),
+        fmt::format("stage {} ({}) freezes this deposit's heap once it moves slower than {}, "
+                    "while it still compacts; a recoat leaves its bed at rest, below {}: set "
+                    "settle_speed = \"{}\" here",
+                    i + 2, c.text(config::entry_key("stage", i + 2, "type")),
+                    c.shown(speed, deposit->settle_speed), rest, rest));
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 double surface_temperature_estimate(const engine::ProcessSpec& spec,
@@ -145,6 +176,7 @@ std::vector<config::Diagnostic> plausibility_warnings(const config::Config& c,
     }
     break;  // every layer's laser stage has the same settings
   }
+  if (const auto still = deposit_frozen_moving(c, spec)) out.push_back(*still);
   const double bytes = snapshot_bytes(spec);
   if (bytes > kSnapshotWarningBytes) {
     out.push_back(config::diagnostic_at(

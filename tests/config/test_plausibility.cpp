@@ -45,6 +45,26 @@ TEST(Plausibility, TheReferenceCaseDrawsNoWarning) {
                   .empty());
 }
 
+// A deposit a thermal stage follows directly is frozen while it still compacts, unless it settles
+// as slowly as a recoat leaves the bed (docs/process-model.md).
+TEST(Plausibility, ADepositFrozenBeforeItIsAtRestIsNamedAtItsSettleSpeed) {
+  const std::string rosenthal = "[laser]\nsource = \"rosenthal\"\n";
+  const std::string deposit = rosenthal + "[[stage]]\ntype = \"deposit\"\n";
+  const std::vector<config::Diagnostic> by_default =
+      warnings_of(deposit + "[[stage]]\ntype = \"laser\"\n");
+  ASSERT_EQ(by_default.size(), 1u);
+  EXPECT_TRUE(mentions(by_default, "stage[1].type", "slower than 1 mm/s"));
+  EXPECT_TRUE(mentions(by_default, "stage[1].type", "set settle_speed = \"0.2 mm/s\" here"));
+  EXPECT_TRUE(
+      mentions(warnings_of(deposit + "settle_speed = \"2 mm/s\"\n[[stage]]\ntype = \"hold\"\n"),
+               "stage[1].settle_speed", "stage 2 (hold)"));
+  EXPECT_TRUE(
+      warnings_of(deposit + "settle_speed = \"0.2 mm/s\"\n[[stage]]\ntype = \"laser\"\n").empty());
+  // A recoat between them leaves the bed at rest.
+  EXPECT_TRUE(
+      warnings_of(deposit + "[[stage]]\ntype = \"recoat\"\n[[stage]]\ntype = \"laser\"\n").empty());
+}
+
 // The estimate is the energy under a line centre kept in a particle's volume behind its projected
 // area: h(T) - h(T0) = 1.5 F / (rho d). For a hatch far below the spot the lines' sum F is the
 // hatched area's mean eta P / (v h) (the Poisson sum of the gaussian differs by e^-(pi w / h)^2 /

@@ -248,7 +248,11 @@ TEST(UnitsShown, InTheUnitWrittenElseSiWithTheReadablePrefix) {
   EXPECT_EQ(quantity_text(3e-12, "", "m"), "0.003 nm");  // below the last prefix
   EXPECT_EQ(quantity_text(0.0, "", "m"), "0 m");
   EXPECT_EQ(quantity_text(1300.0, "", "K"), "1300 K");
-  EXPECT_EQ(quantity_text(0.8, "", "m/s"), "0.8 m/s");
+  EXPECT_EQ(quantity_text(0.8, "", "m/s"), "800 mm/s");
+  EXPECT_EQ(quantity_text(7.0, "", "m/s"), "7 m/s");  // no km/s
+  EXPECT_EQ(quantity_text(1.2e4, "", "m/s"), "12000 m/s");
+  EXPECT_EQ(quantity_text(120.0, "", "s"), "120 s");  // no ks
+  EXPECT_EQ(quantity_text(1.0 / 1024, "", "W/(m.K)"), "0.000976562 W/(m.K)");
   EXPECT_EQ(quantity_text(0.35, "", "1"), "0.35");
   EXPECT_EQ(quantity_text(1.0 / 3.0, "", "1", 3), "0.333");
 }
