@@ -135,20 +135,25 @@ std::string quantity_text(double value, std::string_view unit, std::string_view 
                        trimmed(unit));
   }
   if (si_unit == "1" || si_unit.empty()) return fmt::format("{:.{}g}", value, digits);
-  // The plain SI units take the prefix that leaves 1 to 999 before them (30 um, not 3e-05 m), up
-  // to the largest one their users write (no ks, no km/s).
-  static constexpr std::pair<std::string_view, double> kPrefixed[] = {
-      {"m", 1e9}, {"s", 1.0}, {"W", 1e9}, {"J", 1e9}, {"N", 1e9}, {"Pa", 1e9}, {"m/s", 1.0}};
+  // The plain SI units take the prefix that leaves 1 to 999 before them (30 um, not 3e-05 m),
+  // among those their users write (no ks; mm/s, not km/s or um/s).
+  struct Prefixed {
+    std::string_view unit;
+    double largest, smallest;
+  };
+  static constexpr Prefixed kPrefixed[] = {{"m", 1e9, 1e-9},  {"s", 1.0, 1e-9}, {"W", 1e9, 1e-9},
+                                           {"J", 1e9, 1e-9},  {"N", 1e9, 1e-9}, {"Pa", 1e9, 1e-9},
+                                           {"m/s", 1.0, 1e-3}};
   const auto* plain = std::find_if(std::begin(kPrefixed), std::end(kPrefixed),
-                                   [&](const auto& entry) { return entry.first == si_unit; });
+                                   [&](const Prefixed& entry) { return entry.unit == si_unit; });
   if (plain == std::end(kPrefixed) || value == 0.0 || !std::isfinite(value)) {
     return fmt::format("{:.{}g} {}", value, digits, si_unit);
   }
   static constexpr std::pair<double, std::string_view> kPrefixes[] = {
       {1e9, "G"}, {1e6, "M"}, {1e3, "k"}, {1.0, ""}, {1e-3, "m"}, {1e-6, "u"}, {1e-9, "n"}};
   std::size_t k = 0;
-  while (kPrefixes[k].first > plain->second) ++k;
-  while (k + 1 < std::size(kPrefixes) && std::abs(value) < kPrefixes[k].first) ++k;
+  while (kPrefixes[k].first > plain->largest) ++k;
+  while (kPrefixes[k].first > plain->smallest && std::abs(value) < kPrefixes[k].first) ++k;
   return fmt::format("{:.{}g} {}{}", value / kPrefixes[k].first, digits, kPrefixes[k].second,
                      si_unit);
 }

@@ -66,8 +66,8 @@ double quantity_to_si(std::string_view text, std::string_view si_unit);
 
 /// An SI value as a message shows it: in `unit` when one is given (the unit the user wrote the
 /// key in: "100 um"), else in `si_unit`, the plain SI units (m, s, W, J, N, Pa, m/s) with the
-/// prefix that leaves 1 to 999 before them ("30 um", not "3e-05 m"; none above s and m/s: "120
-/// s", "7 m/s"); `digits` significant digits.
+/// prefix that leaves 1 to 999 before them ("30 um", not "3e-05 m"), among those their users
+/// write ("120 s", "7 m/s", "0.2 mm/s"); `digits` significant digits.
 std::string quantity_text(double value, std::string_view unit, std::string_view si_unit,
                           int digits = 6);
 

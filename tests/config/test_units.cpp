@@ -249,7 +249,8 @@ TEST(UnitsShown, InTheUnitWrittenElseSiWithTheReadablePrefix) {
   EXPECT_EQ(quantity_text(0.0, "", "m"), "0 m");
   EXPECT_EQ(quantity_text(1300.0, "", "K"), "1300 K");
   EXPECT_EQ(quantity_text(0.8, "", "m/s"), "800 mm/s");
-  EXPECT_EQ(quantity_text(7.0, "", "m/s"), "7 m/s");  // no km/s
+  EXPECT_EQ(quantity_text(7.0, "", "m/s"), "7 m/s");      // no km/s
+  EXPECT_EQ(quantity_text(2e-4, "", "m/s"), "0.2 mm/s");  // nor um/s
   EXPECT_EQ(quantity_text(1.2e4, "", "m/s"), "12000 m/s");
   EXPECT_EQ(quantity_text(120.0, "", "s"), "120 s");  // no ks
   EXPECT_EQ(quantity_text(1.0 / 1024, "", "W/(m.K)"), "0.000976562 W/(m.K)");
