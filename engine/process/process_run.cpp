@@ -106,9 +106,13 @@ ProcessState ProcessRun::state(std::string_view type) const {
                       beam_missed_, beam_x_, beam_y_,   beam_on_};
 }
 
+double ProcessRun::sample_interval_for(double expected_duration) const {
+  return std::isfinite(spec_.sample_interval) ? spec_.sample_interval
+                                              : expected_duration / kSamplesPerStage;
+}
+
 void ProcessRun::begin_sampling(std::string_view type, double expected_duration) {
-  sample_interval_ = std::isfinite(spec_.sample_interval) ? spec_.sample_interval
-                                                          : expected_duration / kSamplesPerStage;
+  sample_interval_ = sample_interval_for(expected_duration);
   next_sample_ = time_;
   next_snapshot_ = std::isfinite(spec_.snapshot_interval) ? time_ + spec_.snapshot_interval
                                                           : std::numeric_limits<double>::infinity();

@@ -117,8 +117,10 @@ class ProcessRun {
   double max_diameter() const;
 
   ProcessState state(std::string_view type) const;
-  /// Starts a stage's sampling: a sample now, then every interval (NaN in the spec: the
-  /// expected duration / 200).
+  /// The time between samples of a stage expected to last at most `expected_duration`: the
+  /// spec's, or (NaN in the spec) a 200th of that duration.
+  double sample_interval_for(double expected_duration) const;
+  /// Starts a stage's sampling: a sample now, then every sample_interval_for(expected_duration).
   void begin_sampling(std::string_view type, double expected_duration);
   /// Samples and snapshots that are due at the current time.
   void observe(std::string_view type);

@@ -132,9 +132,8 @@ void ProcessRun::laser(const LaserSpec& s, StageReport& report) {
   const bool surface = s.source != SourceKind::rosenthal;
   SetupThreads setup(thermal_governor_);
   FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), surface);
-  const double cap = std::min(
-      s.beam_travel * 0.5 * s.spot_diameter / scan.speed,
-      std::isfinite(spec_.sample_interval) ? spec_.sample_interval : path.duration() / 200.0);
+  const double cap = std::min(s.beam_travel * 0.5 * s.spot_diameter / scan.speed,
+                              sample_interval_for(path.duration()));
   const ThermalStep step =
       choose_step(spec_, bed.solver.stable_step(particles_, bed.contacts, bed.walls), cap);
   const SurfaceBeam beam = surface_beam(s);
@@ -199,8 +198,7 @@ void ProcessRun::cool(const CoolSpec& s, StageReport& report) {
 void ProcessRun::conduct(double duration, const CoolSpec* until, StageReport& report) {
   SetupThreads setup(thermal_governor_);
   FrozenBed bed(spec_, particles_, layer_top(), max_diameter(), false);
-  const double cap =
-      std::isfinite(spec_.sample_interval) ? spec_.sample_interval : duration / 200.0;
+  const double cap = sample_interval_for(duration);
   const ThermalStep step =
       choose_step(spec_, bed.solver.stable_step(particles_, bed.contacts, bed.walls), cap);
   const HeatLedger before = ledger_;

@@ -520,7 +520,9 @@ std::vector<KeySpec> time_and_output_keys() {
           .quantity("s")
           .positive()
           .optional()
-          .doc("time between rows of the time series; unset: 200 rows per stage"),
+          .doc("time between rows of the time series; unset: a 200th of each stage's longest "
+               "duration (a scan path's, a hold's; a deposit's, a cool stage's or a recoat's "
+               "time limit, so that one ending early has fewer rows)"),
   };
 }
 
