@@ -91,14 +91,14 @@ std::optional<config::Diagnostic> deposit_frozen_moving(const config::Config& c,
   const double at_rest = std::get<double>(*c.schema().find_key("stage.rest_speed")->default_value);
   for (std::size_t i = 0; i + 1 < spec.stages.size(); ++i) {
     const auto* deposit = std::get_if<engine::DepositSpec>(&spec.stages[i]);
-    const bool thermal_next = std::holds_alternative<engine::LaserSpec>(spec.stages[i + 1]) ||
-                              std::holds_alternative<engine::HoldSpec>(spec.stages[i + 1]) ||
-                              std::holds_alternative<engine::CoolSpec>(spec.stages[i + 1]);
-    if (deposit == nullptr || !thermal_next || deposit->settle_speed <= at_rest) continue;
+    if (deposit == nullptr || !is_thermal_stage(spec.stages[i + 1]) ||
+        deposit->settle_speed <= at_rest) {
+      continue;
+    }
     const std::string speed = config::entry_key("stage", i + 1, "settle_speed");
     const config::Setting* written = c.find(speed);
     const bool from_file = written != nullptr && written->origin == config::Origin::file;
-    const std::string rest = config::quantity_text(at_rest, "mm/s", "m/s");
+    const std::string rest = config::quantity_text(at_rest, "", "m/s");
     return config::diagnostic_at(
         c, from_file ? speed : config::entry_key("stage", i + 1, "type"),
         fmt::format("stage {} ({}) freezes this deposit's heap once it moves slower than {}, "

@@ -305,13 +305,15 @@ bool making_the_bed_conducts_heat(const Config& c) {
   return !bed.adiabatic_plate && bed.plate_temperature != initial_temperature(c);
 }
 
+bool is_thermal_stage(const engine::StageSpec& stage) {
+  return std::holds_alternative<engine::LaserSpec>(stage) ||
+         std::holds_alternative<engine::HoldSpec>(stage) ||
+         std::holds_alternative<engine::CoolSpec>(stage);
+}
+
 std::size_t first_thermal_stage(const engine::ProcessSpec& spec) {
   for (std::size_t i = 0; i < spec.stages.size(); ++i) {
-    if (std::holds_alternative<engine::LaserSpec>(spec.stages[i]) ||
-        std::holds_alternative<engine::HoldSpec>(spec.stages[i]) ||
-        std::holds_alternative<engine::CoolSpec>(spec.stages[i])) {
-      return i;
-    }
+    if (is_thermal_stage(spec.stages[i])) return i;
   }
   return spec.stages.size();
 }

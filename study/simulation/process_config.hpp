@@ -66,6 +66,9 @@ inline constexpr double kMaximumParticles = 5e6;
 /// particle volume (the reference bed: 17,870 against 17,877 poured).
 double poured_particles(const engine::ProcessSpec& spec);
 
+/// Whether `stage` is a thermal one (laser, hold, cool): neither deposit nor recoat.
+bool is_thermal_stage(const engine::StageSpec& stage);
+
 /// The first stage index of a layer that is neither deposit nor recoat.
 std::size_t first_thermal_stage(const engine::ProcessSpec& spec);
 
